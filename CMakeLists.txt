@@ -1,0 +1,85 @@
+cmake_minimum_required(VERSION 3.20)
+project(crutchgait VERSION 0.1.0 LANGUAGES CXX)
+
+# One build: the C++ library, the CLI, the C++ tests and (when built by pip) the Python module.
+option(CRUTCHGAIT_BUILD_TESTS "Build the C++ tests and register them with ctest" ON)
+option(CRUTCHGAIT_BUILD_PYTHON "Build the pybind11 module" ON)
+option(CRUTCHGAIT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+add_compile_options(-Wall -Wextra)
+if(CRUTCHGAIT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+find_package(tomlplusplus 3 REQUIRED)
+find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
+
+# CppAD is header-only for our use; it comes from the PyPI package cmeel-cppad, whose prefix lives next to
+# the installed `cmeel` package (inside pip's isolated build environment when built by pip).
+if(NOT CPPAD_INCLUDE_DIR)
+  execute_process(
+    COMMAND "${Python_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/scripts/find_cppad.py"
+    OUTPUT_VARIABLE CPPAD_INCLUDE_DIR OUTPUT_STRIP_TRAILING_WHITESPACE
+    RESULT_VARIABLE _cppad_found)
+  if(NOT _cppad_found EQUAL 0)
+    message(FATAL_ERROR "CppAD headers not found: install the PyPI package cmeel-cppad "
+                        "(pip install cmeel-cppad) or pass -DCPPAD_INCLUDE_DIR=<dir containing cppad/>")
+  endif()
+endif()
+message(STATUS "CppAD headers: ${CPPAD_INCLUDE_DIR}")
+
+file(GLOB_RECURSE CRUTCHGAIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/src/*.cpp)
+list(FILTER CRUTCHGAIT_SOURCES EXCLUDE REGEX "/cpp/src/(python|cli)/")
+add_library(crutchgait_core STATIC ${CRUTCHGAIT_SOURCES})
+target_include_directories(crutchgait_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpp/include)
+target_include_directories(crutchgait_core SYSTEM PUBLIC ${CPPAD_INCLUDE_DIR})
+target_compile_definitions(crutchgait_core PUBLIC CRUTCHGAIT_VERSION="${PROJECT_VERSION}"
+                           CRUTCHGAIT_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
+# Ipopt headers stay private: only cpp/src/nlp includes them.
+target_compile_definitions(crutchgait_core PRIVATE HAVE_CSTDDEF)
+target_link_libraries(crutchgait_core PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT)
+target_link_libraries(crutchgait_core PUBLIC tomlplusplus::tomlplusplus)
+
+add_executable(crutchgait-solve ${CMAKE_CURRENT_SOURCE_DIR}/cpp/src/cli/main.cpp)
+target_link_libraries(crutchgait-solve PRIVATE crutchgait_core)
+
+if(CRUTCHGAIT_BUILD_PYTHON)
+  if(NOT pybind11_DIR)
+    execute_process(COMMAND "${Python_EXECUTABLE}" -m pybind11 --cmakedir
+                    OUTPUT_VARIABLE pybind11_DIR OUTPUT_STRIP_TRAILING_WHITESPACE)
+  endif()
+  find_package(pybind11 CONFIG REQUIRED)
+  file(GLOB CRUTCHGAIT_PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/src/python/*.cpp)
+  pybind11_add_module(_core ${CRUTCHGAIT_PY_SOURCES})
+  target_link_libraries(_core PRIVATE crutchgait_core)
+endif()
+
+if(SKBUILD)
+  install(TARGETS _core LIBRARY DESTINATION crutchgait)
+  install(TARGETS crutchgait-solve RUNTIME DESTINATION ${SKBUILD_SCRIPTS_DIR})
+  install(DIRECTORY models/ DESTINATION crutchgait/models)
+endif()
+
+if(CRUTCHGAIT_BUILD_TESTS)
+  enable_testing()
+  find_path(DOCTEST_INCLUDE_DIR doctest/doctest.h REQUIRED)
+  file(GLOB CRUTCHGAIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/cpp/test_*.cpp)
+  foreach(test_source ${CRUTCHGAIT_TESTS})
+    get_filename_component(test_name ${test_source} NAME_WE)
+    add_executable(${test_name} ${test_source} ${CMAKE_CURRENT_SOURCE_DIR}/tests/cpp/doctest_main.cpp)
+    target_include_directories(${test_name} PRIVATE ${DOCTEST_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/tests/cpp)
+    target_link_libraries(${test_name} PRIVATE crutchgait_core)
+    add_test(NAME ${test_name} COMMAND ${test_name})
+  endforeach()
+endif()

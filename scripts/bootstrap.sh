@@ -1,0 +1,66 @@
+#!/usr/bin/env bash
+# Install everything crutchgait needs on Debian 12 (idempotent), build it, then run one job:
+#   bash scripts/bootstrap.sh demo   # the main job: a default simulation with its plots
+#   bash scripts/bootstrap.sh test   # all tests: ctest (C++) and pytest (Python)
+#   bash scripts/bootstrap.sh bench  # benchmarks (heavy, not part of the tests)
+#   bash scripts/bootstrap.sh build  # install and build only
+set -euo pipefail
+job=${1:-build}
+shift || true
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+cd "$root"
+
+apt_packages=(build-essential pkg-config python3-dev python3-venv git
+  libeigen3-dev coinor-libipopt-dev libsuitesparse-dev libtomlplusplus-dev doctest-dev)
+missing=()
+for p in "${apt_packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "== installing Debian packages: ${missing[*]}"
+  sudo_cmd=()
+  [ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
+  "${sudo_cmd[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq "${missing[@]}"
+fi
+
+venv="$root/.venv"
+if [ ! -x "$venv/bin/python" ]; then
+  echo "== creating the Python environment $venv"
+  python3 -m venv "$venv"
+fi
+py="$venv/bin/python"
+stamp="$venv/.requirements-installed"
+if [ ! -f "$stamp" ] || [ "$root/scripts/requirements.txt" -nt "$stamp" ]; then
+  echo "== installing Python packages"
+  "$py" -m pip install -q --upgrade pip
+  "$py" -m pip install -q -r "$root/scripts/requirements.txt"
+  touch "$stamp"
+fi
+
+# One persistent build tree serves pip (the Python module, the CLI) and ctest (the C++ tests).
+build_dir="$root/build/pip"
+echo "== building crutchgait (build tree: $build_dir)"
+"$py" -m pip install -q --no-build-isolation \
+  -C build-dir="$build_dir" -C cmake.define.CRUTCHGAIT_BUILD_TESTS=ON "$root"
+export PATH="$venv/bin:$PATH"
+
+case "$job" in
+  build) ;;
+  demo)
+    crutchgait demo -o "$root/results/demo" "$@"
+    ;;
+  test)
+    echo "== C++ tests (ctest)"
+    ctest --test-dir "$build_dir" --output-on-failure -j 2
+    echo "== Python tests (pytest)"
+    cd "$root" && "$py" -m pytest -q "$@"
+    ;;
+  bench)
+    for b in "$root"/benchmarks/*.py; do echo "== $b"; "$py" "$b"; done
+    ;;
+  *)
+    echo "unknown job '$job': expected one of build, demo, test, bench" >&2
+    exit 2
+    ;;
+esac
