@@ -1,9 +1,9 @@
 // The pybind11 module crutchgait._core.
-#include <pybind11/pybind11.h>
-
-namespace py = pybind11;
+#include "bindings.hpp"
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "crutchgait C++ engine";
   m.attr("__version__") = CRUTCHGAIT_VERSION;
+  crutchgait::python::bindMultibody(m);
+  crutchgait::python::bindOcp(m);
 }

@@ -1,0 +1,9 @@
+// Each layer binds itself into the one module crutchgait._core.
+#pragma once
+
+#include <pybind11/pybind11.h>
+
+namespace crutchgait::python {
+void bindMultibody(pybind11::module_& m);
+void bindOcp(pybind11::module_& m);
+}  // namespace crutchgait::python
