@@ -57,6 +57,9 @@ case "$job" in
     cd "$root" && "$py" -m pytest -q "$@"
     ;;
   bench)
+    if [ -f "$root/scripts/requirements-bench.txt" ]; then
+      "$py" -m pip install -q -r "$root/scripts/requirements-bench.txt"
+    fi
     for b in "$root"/benchmarks/*.py; do echo "== $b"; "$py" "$b"; done
     ;;
   *)
