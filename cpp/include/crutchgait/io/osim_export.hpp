@@ -1,0 +1,31 @@
+// Export of a multibody Model to an OpenSim 4.x model file (.osim), so the model opens in OpenSim tools.
+//
+// Each user joint becomes a CustomJoint (a WeldJoint when it has no coordinate) with PhysicalOffsetFrames
+// for its parent and child frames; its steps are mapped onto OpenSim's SpatialTransform, which applies up to
+// three rotations (each about an axis of the frame reached by the previous one) followed by up to three
+// translations along axes of the joint's parent frame. A step sequence fits when every coordinate-driven
+// rotation comes after every translation that is driven or sits between driven steps; locked steps become
+// Constant functions, and locked steps before the first or after the last driven step are folded into the
+// offset frames. Coordinates carry their ranges and defaults; named points become Markers.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+#include "crutchgait/multibody/model.hpp"
+
+namespace crutchgait::io {
+
+/// Raised when a joint's step sequence has no OpenSim SpatialTransform equivalent; names the joint.
+class ExportError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// The model as an OpenSim 4.x .osim document.
+std::string modelToOsim(const multibody::Model& model);
+
+/// Write modelToOsim(model) to `path`; throws std::runtime_error naming the path when it cannot be written.
+void writeOsim(const multibody::Model& model, const std::string& path);
+
+}  // namespace crutchgait::io
