@@ -1,0 +1,122 @@
+// Solving a SparseNlp with Ipopt. The Ipopt TNLP adapter is private to ipopt_solver.cpp; this header has no
+// Ipopt dependency. Every solve returns an NlpSolution whatever happened (status in words, final iterate,
+// iteration history, timing); only invalid options or an unavailable linear solver throw.
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+#include <map>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "crutchgait/transcription/sparse_nlp.hpp"
+
+namespace crutchgait::nlp {
+
+enum class SolveStatus {
+  Optimal,
+  Acceptable,
+  Infeasible,
+  MaximumIterations,
+  MaximumCpuTime,
+  RestorationFailed,
+  Interrupted,
+  TinyStep,
+  DivergingIterates,
+  FeasiblePointFound,
+  ErrorInStepComputation,
+  InvalidNumber,
+  TooFewDegreesOfFreedom,
+  InvalidProblem,
+  InvalidOption,
+  InsufficientMemory,
+  Error,
+};
+
+/// "optimal", "acceptable", "infeasible", "maximum iterations", "restoration failed", "interrupted", ...
+std::string toString(SolveStatus status);
+inline bool isSuccess(SolveStatus s) {
+  return s == SolveStatus::Optimal || s == SolveStatus::Acceptable;
+}
+
+/// Ipopt options passed through verbatim (string, integer and numeric kinds, as Ipopt types them).
+class IpoptOptions {
+ public:
+  IpoptOptions& set(const std::string& name, const std::string& value) { return put(strings_, name, value); }
+  IpoptOptions& set(const std::string& name, const char* value) {
+    return put(strings_, name, std::string(value));
+  }
+  IpoptOptions& set(const std::string& name, int value) { return put(integers_, name, value); }
+  IpoptOptions& set(const std::string& name, double value) { return put(numbers_, name, value); }
+  bool has(const std::string& name) const {
+    return strings_.count(name) || integers_.count(name) || numbers_.count(name);
+  }
+  const std::map<std::string, std::string>& strings() const { return strings_; }
+  const std::map<std::string, int>& integers() const { return integers_; }
+  const std::map<std::string, double>& numbers() const { return numbers_; }
+
+ private:
+  template <class M, class V>
+  IpoptOptions& put(M& map, const std::string& name, const V& value) {
+    strings_.erase(name);
+    integers_.erase(name);
+    numbers_.erase(name);
+    map[name] = value;
+    return *this;
+  }
+  std::map<std::string, std::string> strings_;
+  std::map<std::string, int> integers_;
+  std::map<std::string, double> numbers_;
+};
+
+/// One line of Ipopt's iteration output.
+struct IterationRecord {
+  int iteration = 0;
+  double objective = 0, primal_infeasibility = 0, dual_infeasibility = 0, barrier_parameter = 0;
+  double step_norm = 0, regularization = 0, dual_step = 0, primal_step = 0;
+  int line_search_trials = 0;
+  bool restoration = false;
+};
+
+struct Timing {
+  double total = 0.0;           ///< wall time of the solve (s)
+  double nlp_evaluation = 0.0;  ///< wall time inside function/derivative evaluations (s)
+  double solver = 0.0;          ///< total - nlp_evaluation: Ipopt itself (linear algebra, line search)
+  int objective_evaluations = 0, gradient_evaluations = 0, constraint_evaluations = 0;
+  int jacobian_evaluations = 0, hessian_evaluations = 0;
+};
+
+struct SolverOptions {
+  IpoptOptions ipopt;
+  std::ostream* progress = nullptr;  ///< progress lines every `progress_every` iterations
+  int progress_every = 1;
+  std::string stop_file;       ///< when this file appears the solve stops ("interrupted")
+  bool stop_on_sigint = true;  ///< SIGINT during the solve stops it ("interrupted")
+  /// Called every iteration; returning false stops the solve ("interrupted").
+  std::function<bool(const IterationRecord&)> on_iteration;
+  Eigen::VectorXd initial_point;  ///< overrides the NLP's initial point when non-empty
+};
+
+struct NlpSolution {
+  SolveStatus status = SolveStatus::Error;
+  std::string status_text;
+  bool success = false;
+  std::string stop_reason;  ///< why an interrupted solve stopped ("SIGINT", "stop file ...", "callback")
+  std::string error;        ///< message of an exception raised inside an evaluation, if any
+  Eigen::VectorXd x, g, constraint_multipliers, lower_bound_multipliers, upper_bound_multipliers;
+  double objective = 0.0;
+  int iterations = 0;
+  std::vector<IterationRecord> history;
+  Timing timing;
+  std::string linear_solver;
+  std::string hessian_approximation;
+};
+
+/// Throws std::invalid_argument when Ipopt cannot use `linear_solver` here (HSL solvers need libhsl.so,
+/// Pardiso libpardiso.so; others are not compiled into this Ipopt).
+void checkLinearSolverAvailable(const std::string& linear_solver);
+
+NlpSolution solveNlp(transcription::SparseNlp& nlp, const SolverOptions& options = {});
+
+}  // namespace crutchgait::nlp
