@@ -15,6 +15,9 @@ nlp::OcpResult solveTest(
   nlp::OcpSolveOptions options;
   options.transcription.form = form;
   options.solver.ipopt.set("tol", 1e-10);
+  // Ipopt relaxes bounds by 1e-8 by default, which moves an active constraint's optimum by ~1e-7: switch it
+  // off so that the tests see the discretization error alone.
+  options.solver.ipopt.set("bound_relax_factor", 0.0);
   return nlp::solveOcp(t.problem, {transcription::Mesh::uniform(intervals, degree)}, t.guess, options);
 }
 
@@ -38,4 +41,92 @@ TEST_CASE("minimum-energy double integrator is solved exactly (cubic state)") {
   CHECK(r.objective_terms[0].name == "effort");
   CHECK(r.objective_terms[0].value == doctest::Approx(6.0).epsilon(1e-9));
   CHECK(r.max_violation < 1e-8);
+}
+
+TEST_CASE("scalar LQR matches cosh/sinh solution in both collocation forms") {
+  const auto t = ocp::makeTestProblem("lqr");
+  for (auto form : {transcription::CollocationForm::Differentiation, transcription::CollocationForm::Integration}) {
+    const auto r = solveTest(t, 8, 5, form);
+    REQUIRE(r.success);
+    const auto e = errorOf(t, r);
+    CHECK(e.objective < 1e-8);
+    CHECK(e.states < 1e-7);
+    CHECK(e.controls < 1e-6);
+    double sum = 0;
+    for (const auto& term : r.objective_terms) sum += term.value;
+    CHECK(sum == doctest::Approx(r.objective).epsilon(1e-12));
+    REQUIRE(r.objective_terms.size() == 2);
+    CHECK(r.objective_terms[0].name == "state");
+    CHECK(r.objective_terms[1].name == "effort");
+  }
+}
+
+TEST_CASE("static parameter with boundary constraint and Mayer term") {
+  const auto t = ocp::makeTestProblem("lqr_parameter");
+  const auto r = solveTest(t, 8, 4);
+  REQUIRE(r.success);
+  CHECK(r.parameters.at("p") == doctest::Approx(t.parameters.at("p")).epsilon(1e-7));
+  CHECK(errorOf(t, r).objective < 1e-8);
+  CHECK(errorOf(t, r).states < 1e-7);
+  REQUIRE(r.objective_terms.size() == 3);
+  CHECK(r.objective_terms[2].name == "parameter_cost");
+  const double p = r.parameters.at("p");
+  CHECK(r.objective_terms[2].value == doctest::Approx(0.5 * p * p).epsilon(1e-12));
+}
+
+TEST_CASE("Bryson-Denham: the state path constraint becomes active on [1/3, 2/3]") {
+  const auto t = ocp::makeTestProblem("bryson_denham");
+  const auto r = solveTest(t, 9, 4);  // breaks at 1/3 and 2/3 align with the junctions
+  REQUIRE(r.success);
+  const auto e = errorOf(t, r);
+  // The multiplier of x <= 1/9 vanishes inside the boundary arc (a second-order state constraint), so the
+  // interior point method leaves x a little below the bound there: trajectories agree to ~1e-6, not 1e-10.
+  CHECK(e.objective < 1e-7);
+  CHECK(e.states < 1e-5);
+  CHECK(e.controls < 1e-4);
+  const auto& ph = r.phases[0];
+  int active = 0;
+  for (int j = 0; j < ph.control_time.size(); ++j)
+    if (ph.control_time[j] > 0.34 && ph.control_time[j] < 0.66) {
+      CHECK(ph.path(j, 0) <= 1.0 / 9.0);
+      CHECK(ph.path(j, 0) > 1.0 / 9.0 - 1e-5);  // unconstrained, x would reach 1/4
+      ++active;
+    }
+  CHECK(active > 5);
+  CHECK(ph.path_names[0] == "x_max");
+}
+
+TEST_CASE("brachistochrone: free final time converges to the cycloid") {
+  const auto t = ocp::makeTestProblem("brachistochrone");
+  const auto r = solveTest(t, 10, 5);
+  REQUIRE(r.success);
+  const auto e = errorOf(t, r);
+  CHECK(e.final_time < 1e-7);
+  CHECK(e.states < 1e-6);
+  CHECK(e.controls < 1e-4);
+  CHECK(r.phases[0].tf == doctest::Approx(t.final_time).epsilon(1e-7));
+}
+
+TEST_CASE("per-node data enters the tape as dynamic parameters") {
+  const auto t = ocp::makeTestProblem("data_gain");
+  const auto r = solveTest(t, 4, 5);
+  REQUIRE(r.success);
+  const auto e = errorOf(t, r);
+  CHECK(e.objective < 1e-8);
+  CHECK(e.states < 1e-7);
+}
+
+TEST_CASE("per-node overrides of path-constraint and control bounds") {
+  for (const char* name : {"swing_path", "swing_control"}) {
+    CAPTURE(name);
+    const auto t = ocp::makeTestProblem(name);
+    const auto r = solveTest(t, 6, 3);
+    REQUIRE(r.success);
+    const auto e = errorOf(t, r);
+    CHECK(e.objective < 1e-6);
+    CHECK(e.states < 1e-7);
+    const auto& ph = r.phases[0];
+    for (int j = 0; j < ph.control_time.size(); ++j)
+      if (ph.control_time[j] >= 0.5) CHECK(std::fabs(ph.controls(j, 0)) < 1e-9);
+  }
 }
