@@ -285,7 +285,7 @@ std::string loadError(const char* name) {
 
 }  // namespace
 
-std::string toString(SolveStatus status) {
+std::string statusName(SolveStatus status) {
   switch (status) {
     case SolveStatus::Optimal:
       return "optimal";
@@ -395,7 +395,7 @@ NlpSolution solveNlp(transcription::SparseNlp& nlp, const SolverOptions& options
   out.timing.solver = out.timing.total - out.timing.nlp_evaluation;
   out.status = mapStatus(status);
   if (out.status == SolveStatus::Interrupted && out.stop_reason.empty()) out.stop_reason = "user stop";
-  out.status_text = toString(out.status);
+  out.status_text = statusName(out.status);
   out.success = isSuccess(out.status);
   out.iterations = out.history.empty() ? 0 : out.history.back().iteration;
   if (!adapter->finalized()) {

@@ -35,7 +35,7 @@ enum class SolveStatus {
 };
 
 /// "optimal", "acceptable", "infeasible", "maximum iterations", "restoration failed", "interrupted", ...
-std::string toString(SolveStatus status);
+std::string statusName(SolveStatus status);
 inline bool isSuccess(SolveStatus s) {
   return s == SolveStatus::Optimal || s == SolveStatus::Acceptable;
 }
