@@ -14,6 +14,7 @@
 #include <set>
 #include <sstream>
 
+#include "crutchgait/biomech/human_model.hpp"
 #include "crutchgait/io/osim_export.hpp"
 #include "crutchgait/io/urdf_export.hpp"
 #include "crutchgait/multibody.hpp"
@@ -303,6 +304,23 @@ TEST_CASE("OpenSim: a model rebuilt with CustomJoint semantics has the same inve
     const Model model(exportableSpec(seed, 12));
     const Model rebuilt(specFromOsim(*XmlReader::parse(crutchgait::io::modelToOsim(model))));
     CHECK(inverseDynamicsMismatch(model, rebuilt, seed) < 1e-12);
+  }
+}
+
+TEST_CASE("human models: URDF and OpenSim documents rebuild to the same inverse dynamics") {
+  using namespace crutchgait::biomech;
+  for (const std::string& subject : referenceSubjectNames()) {
+    for (const Dimension dimension : {Dimension::D2, Dimension::D2_5, Dimension::D3}) {
+      CAPTURE(subject);
+      CAPTURE(dimensionName(dimension));
+      const Model model(buildHumanModelSpec(referenceSubject(subject), dimension));
+      const Model from_urdf(specFromUrdf(*XmlReader::parse(crutchgait::io::modelToUrdf(model))));
+      CHECK(inverseDynamicsMismatch(model, from_urdf, 3) < 1e-12);
+      const auto osim = XmlReader::parse(crutchgait::io::modelToOsim(model));
+      CHECK(osim->one("Model").one("MarkerSet").one("objects").all("Marker").size() == model.points().size());
+      const Model from_osim(specFromOsim(*osim));
+      CHECK(inverseDynamicsMismatch(model, from_osim, 4) < 1e-12);
+    }
   }
 }
 

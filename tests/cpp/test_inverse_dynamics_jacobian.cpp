@@ -9,6 +9,7 @@
 
 #include <random>
 
+#include "crutchgait/biomech/human_model.hpp"
 #include "crutchgait/multibody.hpp"
 #include "crutchgait/multibody/inverse_dynamics_jacobian.hpp"
 #include "random_model.hpp"
@@ -76,9 +77,22 @@ TEST_CASE("AD Jacobian of inverse dynamics matches finite differences on random 
     InverseDynamicsJacobian jacobian(model);
     CHECK(jacobian.nq() == model.nq());
     CHECK(jacobian.mode() != JacobianMode::Automatic);
-    CHECK(jacobian.sweeps() > 0);
-    CHECK(jacobian.sweeps() <= 3 * model.nq());
+    CHECK(jacobian.colours() > 0);
+    CHECK(jacobian.colours() <= 3 * model.nq());
     checkAgainstFiniteDifferences(model, jacobian, seed);
+  }
+}
+
+TEST_CASE("AD Jacobian of inverse dynamics matches finite differences on the 2D, 2.5D and 3D human models") {
+  using namespace crutchgait::biomech;
+  for (const std::string& subject : referenceSubjectNames()) {
+    for (const Dimension dimension : {Dimension::D2, Dimension::D2_5, Dimension::D3}) {
+      CAPTURE(subject);
+      CAPTURE(dimensionName(dimension));
+      const Model model(buildHumanModelSpec(referenceSubject(subject), dimension));
+      InverseDynamicsJacobian jacobian(model);
+      checkAgainstFiniteDifferences(model, jacobian, 31);
+    }
   }
 }
 
@@ -121,9 +135,11 @@ TEST_CASE("the sparsity pattern is exploited: a branch does not depend on a sibl
   // Row i depends on q_i and qdd_i only (no velocity terms for a single pin about a fixed axis).
   CHECK(jacobian.nonZeros() == 4);
   for (int k = 0; k < jacobian.nonZeros(); ++k) CHECK(jacobian.cols()[k] % 2 == jacobian.rows()[k]);
-  // The two rows share no column: one reverse sweep yields both (forward would need two colours).
-  CHECK(jacobian.mode() == JacobianMode::Reverse);
-  CHECK(jacobian.sweeps() == 1);
+  // Columns of different rows share a colour: 2 forward directions; the rows share no column: 1 reverse
+  // sweep.
+  CHECK(jacobian.mode() == JacobianMode::Forward);
+  CHECK(jacobian.colours() == 2);
+  CHECK(InverseDynamicsJacobian(model, JacobianMode::Reverse).colours() == 1);
 }
 
 TEST_CASE("evaluate names a wrongly sized argument") {

@@ -12,8 +12,6 @@ namespace crutchgait::multibody {
 namespace {
 using SizeVector = std::vector<size_t>;
 using ValueVector = std::vector<double>;
-// Forward directions propagated together in one sweep; more directions amortise the tape traversal.
-constexpr size_t kForwardGroup = 16;
 }  // namespace
 
 struct InverseDynamicsJacobian::Tape {
@@ -89,25 +87,16 @@ InverseDynamicsJacobian::InverseDynamicsJacobian(const Model& model, JacobianMod
   t.pattern = sorted;
   values_.setZero(static_cast<Eigen::Index>(order.size()));
 
-  // Colour once per mode; keep the cheaper one (the colouring lives in `work` and is reused).
-  auto sweepsOf = [&](JacobianMode m, CppAD::sparse_jac_work& work) {
+  // Colour once (the colouring lives in `work` and is reused). Forward mode propagates all column colours
+  // in one multi-direction pass (group size = number of inputs), so the tape is traversed once.
+  auto coloursOf = [&](JacobianMode m, CppAD::sparse_jac_work& work) {
     CppAD::sparse_rcv<SizeVector, ValueVector> probe(t.pattern);
-    return static_cast<int>(
-        m == JacobianMode::Forward
-            ? t.function.sparse_jac_for(kForwardGroup, t.x, probe, t.pattern, "cppad", work)
-            : t.function.sparse_jac_rev(t.x, probe, t.pattern, "cppad", work));
+    return static_cast<int>(m == JacobianMode::Forward
+                                ? t.function.sparse_jac_for(t.x.size(), t.x, probe, t.pattern, "cppad", work)
+                                : t.function.sparse_jac_rev(t.x, probe, t.pattern, "cppad", work));
   };
-  if (mode == JacobianMode::Automatic) {
-    CppAD::sparse_jac_work forward_work, reverse_work;
-    const int forward = sweepsOf(JacobianMode::Forward, forward_work);
-    const int reverse = sweepsOf(JacobianMode::Reverse, reverse_work);
-    mode_ = reverse < forward ? JacobianMode::Reverse : JacobianMode::Forward;
-    sweeps_ = std::min(forward, reverse);
-    t.work = mode_ == JacobianMode::Forward ? forward_work : reverse_work;
-  } else {
-    mode_ = mode;
-    sweeps_ = sweepsOf(mode_, t.work);
-  }
+  mode_ = mode == JacobianMode::Automatic ? JacobianMode::Forward : mode;
+  colours_ = coloursOf(mode_, t.work);
   t.jacobian = CppAD::sparse_rcv<SizeVector, ValueVector>(t.pattern);
 }
 
@@ -128,7 +117,7 @@ const Eigen::VectorXd& InverseDynamicsJacobian::evaluate(const Eigen::Ref<const 
     t.x[2 * nq_ + i] = qdd[i];
   }
   if (mode_ == JacobianMode::Forward)
-    t.function.sparse_jac_for(kForwardGroup, t.x, t.jacobian, t.pattern, "cppad", t.work);
+    t.function.sparse_jac_for(t.x.size(), t.x, t.jacobian, t.pattern, "cppad", t.work);
   else
     t.function.sparse_jac_rev(t.x, t.jacobian, t.pattern, "cppad", t.work);
   const ValueVector& v = t.jacobian.val();

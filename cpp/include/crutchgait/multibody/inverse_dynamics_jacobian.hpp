@@ -9,8 +9,10 @@
 
 namespace crutchgait::multibody {
 
-/// How the sparse Jacobian is swept: forward mode over column colours or reverse mode over row colours.
-/// Automatic picks the one needing fewer sweeps for this model (forward on a tie).
+/// How the sparse Jacobian is swept: forward mode propagates one direction per column colour, all in a single
+/// multi-direction pass over the tape; reverse mode makes one sweep per row colour. Automatic = Forward:
+/// on the human models one forward pass is 4-8x faster than the reverse sweeps (benchmarks/bench_multibody),
+/// because the floating base couples nearly every row, so reverse needs ~nq sweeps.
 enum class JacobianMode { Automatic, Forward, Reverse };
 
 /// The Jacobian of tau = inverseDynamics(q, qd, qdd) (no external forces) with respect to
@@ -32,9 +34,10 @@ class InverseDynamicsJacobian {
   /// Structural non-zeros: row (tau index) and column (index into x) of each value, row-major order.
   const std::vector<int>& rows() const { return rows_; }
   const std::vector<int>& cols() const { return cols_; }
-  /// Mode in use (never Automatic) and the number of forward or reverse sweeps per evaluation.
+  /// Mode in use (never Automatic) and its number of colours: forward directions (one pass) or reverse
+  /// sweeps.
   JacobianMode mode() const { return mode_; }
-  int sweeps() const { return sweeps_; }
+  int colours() const { return colours_; }
 
   /// Evaluate the Jacobian at (q, qd, qdd); the values, aligned with rows()/cols(), are returned.
   /// Throws std::invalid_argument naming the argument if a vector does not have nq() entries.
@@ -51,7 +54,7 @@ class InverseDynamicsJacobian {
   std::unique_ptr<Tape> tape_;
   int nq_ = 0;
   JacobianMode mode_ = JacobianMode::Forward;
-  int sweeps_ = 0;
+  int colours_ = 0;
   std::vector<int> rows_, cols_;
   Eigen::VectorXd values_;
 };
