@@ -9,11 +9,10 @@ matrices (CRBA) and torques with an external force and moment must agree to the 
 
 from __future__ import annotations
 
+import crutchgait
 import numpy as np
 import pinocchio as pin
 import pytest
-
-import crutchgait
 from crutchgait import _core
 
 STATES = 24
