@@ -107,11 +107,13 @@ ocp::Problem randomDenseProblem(unsigned seed) {
     for (int i = 0; i < in.p.size(); ++i) w[k++] = in.p[i];
     return w;
   };
-  problem.addBoundaryConstraints({"b0", "b1"}, {{-1, 1}, {-1, 1}}, [e, endpoint_inputs_of](const auto& in, auto& c) {
-    const auto y = e(endpoint_inputs_of(in));
-    c = y.head(2);
-  });
-  problem.addMayer("phi", [e, endpoint_inputs_of](const auto& in) { return e(endpoint_inputs_of(in))[2]; }, 0.9);
+  problem.addBoundaryConstraints({"b0", "b1"}, {{-1, 1}, {-1, 1}},
+                                 [e, endpoint_inputs_of](const auto& in, auto& c) {
+                                   const auto y = e(endpoint_inputs_of(in));
+                                   c = y.head(2);
+                                 });
+  problem.addMayer(
+      "phi", [e, endpoint_inputs_of](const auto& in) { return e(endpoint_inputs_of(in))[2]; }, 0.9);
   problem.addLinkage(0, 1, {"x0"});
   return problem;
 }
@@ -139,7 +141,8 @@ TEST_CASE("a random dense nonlinear two-phase problem has exact derivatives") {
     for (auto form : {CollocationForm::Differentiation, CollocationForm::Integration}) {
       transcription::TranscriptionOptions options;
       options.form = form;
-      Transcription tr(randomDenseProblem(seed), {Mesh{{0.0, 0.4, 1.0}, {2, 3}}, Mesh::uniform(2, 2)}, {}, options);
+      Transcription tr(randomDenseProblem(seed), {Mesh{{0.0, 0.4, 1.0}, {2, 3}}, Mesh::uniform(2, 2)}, {},
+                       options);
       const auto report = nlp::checkDerivatives(tr, perturbed(tr, seed, 0.5));
       INFO(report.format());
       CHECK(report.passed());
@@ -154,7 +157,8 @@ TEST_CASE("the derivative checker finds a wrong derivative") {
   // A SparseNlp whose Jacobian is deliberately wrong by 1 % in one entry.
   struct Wrong : transcription::SparseNlp {
     Eigen::VectorXd xl = Eigen::VectorXd::Constant(2, -10), xu = Eigen::VectorXd::Constant(2, 10),
-                    gl = Eigen::VectorXd::Zero(1), gu = Eigen::VectorXd::Zero(1), x0 = Eigen::VectorXd::Ones(2);
+                    gl = Eigen::VectorXd::Zero(1), gu = Eigen::VectorXd::Zero(1),
+                    x0 = Eigen::VectorXd::Ones(2);
     std::vector<int> jr{0, 0}, jc{0, 1}, hr{0, 1, 1}, hc{0, 0, 1};
     int variableCount() const override { return 2; }
     int constraintCount() const override { return 1; }

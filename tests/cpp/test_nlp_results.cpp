@@ -135,14 +135,17 @@ TEST_CASE("options pass through; bad options and unavailable linear solvers are 
 
   nlp::OcpSolveOptions bad;
   bad.solver.ipopt.set("no_such_option", 3);
-  CHECK_THROWS_WITH(nlp::solveOcp(t.problem, {Mesh::uniform(3, 3)}, t.guess, bad), doctest::Contains("no_such_option"));
+  CHECK_THROWS_WITH(nlp::solveOcp(t.problem, {Mesh::uniform(3, 3)}, t.guess, bad),
+                    doctest::Contains("no_such_option"));
   nlp::OcpSolveOptions hsl;
   hsl.solver.ipopt.set("linear_solver", "ma57");
   if (!std::filesystem::exists("/usr/lib/libhsl.so") && !std::filesystem::exists("/usr/local/lib/libhsl.so"))
-    CHECK_THROWS_WITH(nlp::solveOcp(t.problem, {Mesh::uniform(3, 3)}, t.guess, hsl), doctest::Contains("libhsl.so"));
+    CHECK_THROWS_WITH(nlp::solveOcp(t.problem, {Mesh::uniform(3, 3)}, t.guess, hsl),
+                      doctest::Contains("libhsl.so"));
   nlp::OcpSolveOptions wsmp;
   wsmp.solver.ipopt.set("linear_solver", "wsmp");
-  CHECK_THROWS_WITH(nlp::solveOcp(t.problem, {Mesh::uniform(3, 3)}, t.guess, wsmp), doctest::Contains("not available"));
+  CHECK_THROWS_WITH(nlp::solveOcp(t.problem, {Mesh::uniform(3, 3)}, t.guess, wsmp),
+                    doctest::Contains("not available"));
 }
 
 TEST_CASE("a guess with missing columns warns and names them; unknown parameters are errors") {
@@ -159,7 +162,8 @@ TEST_CASE("a guess with missing columns warns and names them; unknown parameters
   CHECK(tr.initialPoint()[tr.stateVariable(0, tr.collocationPoints(0), 2)] == doctest::Approx(10.0));
   ocp::Guess bad = t.guess;
   bad.parameters["nope"] = 1.0;
-  CHECK_THROWS_WITH(transcription::Transcription(t.problem, {Mesh::uniform(2, 3)}, bad), doctest::Contains("nope"));
+  CHECK_THROWS_WITH(transcription::Transcription(t.problem, {Mesh::uniform(2, 3)}, bad),
+                    doctest::Contains("nope"));
 }
 
 TEST_CASE("a solution interpolated onto a finer mesh warm-starts the refined solve") {

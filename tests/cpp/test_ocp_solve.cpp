@@ -45,7 +45,8 @@ TEST_CASE("minimum-energy double integrator is solved exactly (cubic state)") {
 
 TEST_CASE("scalar LQR matches cosh/sinh solution in both collocation forms") {
   const auto t = ocp::makeTestProblem("lqr");
-  for (auto form : {transcription::CollocationForm::Differentiation, transcription::CollocationForm::Integration}) {
+  for (auto form :
+       {transcription::CollocationForm::Differentiation, transcription::CollocationForm::Integration}) {
     const auto r = solveTest(t, 8, 5, form);
     REQUIRE(r.success);
     const auto e = errorOf(t, r);

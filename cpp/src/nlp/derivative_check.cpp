@@ -12,7 +12,8 @@ Eigen::MatrixXd denseJacobian(transcription::SparseNlp& nlp, const Eigen::Vector
   std::vector<double> values(nlp.jacobianRows().size());
   nlp.jacobianValues(x.data(), values.data());
   Eigen::MatrixXd J = Eigen::MatrixXd::Zero(nlp.constraintCount(), nlp.variableCount());
-  for (std::size_t k = 0; k < values.size(); ++k) J(nlp.jacobianRows()[k], nlp.jacobianCols()[k]) += values[k];
+  for (std::size_t k = 0; k < values.size(); ++k)
+    J(nlp.jacobianRows()[k], nlp.jacobianCols()[k]) += values[k];
   return J;
 }
 
@@ -30,8 +31,8 @@ DerivativeCheckReport checkDerivatives(transcription::SparseNlp& nlp, Eigen::Vec
   const int n = nlp.variableCount(), m = nlp.constraintCount();
   if (x.size() == 0) x = nlp.initialPoint();
   if (x.size() != n)
-    throw std::invalid_argument("derivative check: point has " + std::to_string(x.size()) + " entries, expected " +
-                                std::to_string(n));
+    throw std::invalid_argument("derivative check: point has " + std::to_string(x.size()) +
+                                " entries, expected " + std::to_string(n));
   std::mt19937 rng(options.seed);
   std::uniform_real_distribution<double> uniform(-1.0, 1.0);
   Eigen::VectorXd lambda(m);
@@ -40,8 +41,8 @@ DerivativeCheckReport checkDerivatives(transcription::SparseNlp& nlp, Eigen::Vec
 
   DerivativeCheckReport report;
   std::vector<DerivativeMismatch> all;
-  const auto compare = [&](const std::string& what, const std::string& row, const std::string& col, double exact,
-                           double fd, double& worst) {
+  const auto compare = [&](const std::string& what, const std::string& row, const std::string& col,
+                           double exact, double fd, double& worst) {
     const double error = std::fabs(exact - fd) / std::max({1.0, std::fabs(exact), std::fabs(fd)});
     worst = std::max(worst, error);
     ++report.checked_entries;
@@ -67,17 +68,19 @@ DerivativeCheckReport checkDerivatives(transcription::SparseNlp& nlp, Eigen::Vec
     xp[i] += h;
     xm[i] -= h;
     const std::string col = nlp.variableName(i);
-    compare("gradient", "objective", col, gradient[i], (nlp.objective(xp.data()) - nlp.objective(xm.data())) / (2 * h),
-            report.gradient_error);
+    compare("gradient", "objective", col, gradient[i],
+            (nlp.objective(xp.data()) - nlp.objective(xm.data())) / (2 * h), report.gradient_error);
     nlp.constraints(xp.data(), gp.data());
     nlp.constraints(xm.data(), gm.data());
     const Eigen::VectorXd dg = (gp - gm) / (2 * h);
     for (int r = 0; r < m; ++r)
-      if (J(r, i) != 0.0 || dg[r] != 0.0) compare("jacobian", nlp.constraintName(r), col, J(r, i), dg[r], report.jacobian_error);
+      if (J(r, i) != 0.0 || dg[r] != 0.0)
+        compare("jacobian", nlp.constraintName(r), col, J(r, i), dg[r], report.jacobian_error);
     const Eigen::VectorXd dl =
         (lagrangianGradient(nlp, xp, sigma, lambda) - lagrangianGradient(nlp, xm, sigma, lambda)) / (2 * h);
     for (int r = 0; r < n; ++r)
-      if (H(r, i) != 0.0 || dl[r] != 0.0) compare("hessian", nlp.variableName(r), col, H(r, i), dl[r], report.hessian_error);
+      if (H(r, i) != 0.0 || dl[r] != 0.0)
+        compare("hessian", nlp.variableName(r), col, H(r, i), dl[r], report.hessian_error);
   }
   std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.error > b.error; });
   if (static_cast<int>(all.size()) > options.max_reported) all.resize(options.max_reported);
@@ -87,12 +90,12 @@ DerivativeCheckReport checkDerivatives(transcription::SparseNlp& nlp, Eigen::Vec
 
 std::string DerivativeCheckReport::format() const {
   std::ostringstream os;
-  os << "derivative check: " << checked_entries << " entries, worst relative errors gradient " << gradient_error
-     << ", jacobian " << jacobian_error << ", hessian " << hessian_error << (passed() ? " (passed)" : " (FAILED)")
-     << "\n";
+  os << "derivative check: " << checked_entries << " entries, worst relative errors gradient "
+     << gradient_error << ", jacobian " << jacobian_error << ", hessian " << hessian_error
+     << (passed() ? " (passed)" : " (FAILED)") << "\n";
   for (const auto& e : mismatches)
-    os << "  " << e.what << " d(" << e.row << ")/d(" << e.column << "): exact " << e.exact << ", finite difference "
-       << e.finite_difference << "\n";
+    os << "  " << e.what << " d(" << e.row << ")/d(" << e.column << "): exact " << e.exact
+       << ", finite difference " << e.finite_difference << "\n";
   return os.str();
 }
 
