@@ -16,7 +16,7 @@ struct CrutchContactParameters {
   double stiffness = 45000.0;  ///< k [N/m^{3/2}] (reference value)
   double damping = 50000.0;    ///< c [N·s/m^{5/2}] (reference value)
   /// Width of the smooth positive part giving δ from the tip height: δ = 0.5 mm with the tip at y = 0,
-  /// < 2e-5 m with it 1.5 cm above (force < 3e-3 N there with the defaults).
+  /// 1.7e-5 m with it 1.5 cm above (force 3.1e-3 N there with the defaults).
   double penetration_smoothing = 1e-3;  ///< m
   /// Width of the no-pull clamp on (k + c·δ̇), relative to k: relative force error ≤ (w/k)²/4 = 2.5e-5
   /// at rest; the force is exactly ≥ 0 because δ^{3/2} ≥ 0 multiplies a strictly positive factor.
