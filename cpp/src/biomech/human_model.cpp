@@ -155,12 +155,13 @@ BodySpec body(const std::string& name, const MassPart& part) {
 /// Nine significant digits: the model files stay readable; the change (< 5e-10 relative) is far below
 /// the accuracy of any anthropometric table.
 double tidy(double x) {
-  if (x == 0.0 || !std::isfinite(x)) return x;
+  if (x == 0.0) return 0.0;  // also turns -0 (mirrored axes) into 0
+  if (!std::isfinite(x)) return x;
   char buffer[40];
   const auto end = std::to_chars(buffer, buffer + sizeof buffer, x, std::chars_format::general, 9).ptr;
   double y = 0.0;
   std::from_chars(buffer, end, y);
-  return y == 0.0 ? 0.0 : y;  // no negative zero
+  return y;
 }
 
 void tidy(Vec3& v) {
@@ -184,6 +185,7 @@ void tidy(ModelSpec& spec) {
     tidy(j.location_in_child);
     tidy(j.orientation_in_child);
     for (JointStepSpec& s : j.steps) {
+      tidy(s.axis);
       s.value = tidy(s.value);
       s.default_value = tidy(s.default_value);
     }

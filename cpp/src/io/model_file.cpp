@@ -430,7 +430,10 @@ ModelSpec parseModelToml(const std::string& text, const std::string& source_name
   if (bodies.empty()) top.fail("missing required key 'bodies' (a model needs at least one [[bodies]] entry)");
   for (size_t i = 0; i < bodies.size(); ++i) {
     spec.bodies.push_back(readBody(source_name, i, *bodies[i]));
-    recordLine(lines, "body " + quoted(spec.bodies.back().name), *bodies[i]);
+    const std::string entry = "body " + quoted(spec.bodies.back().name);
+    if (lines.count(entry))  // before the reference checks, which would otherwise report a symptom
+      throw ModelFileError(source_name + ": " + entry + ": duplicate body name" + lineOf(*bodies[i]));
+    recordLine(lines, entry, *bodies[i]);
   }
   const std::vector<const toml::table*> joints = top.tables("joints");
   for (size_t i = 0; i < joints.size(); ++i) {
