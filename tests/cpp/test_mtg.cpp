@@ -186,7 +186,7 @@ TEST_CASE("torque signs map onto OpenSim coordinates (knee_angle flexion negativ
   // Anatomical check of the knee mapping: knee extensors peak with the knee flexed 64.9°, i.e. at
   // knee_angle = −1.133 rad, and are weak near full extension.
   const MtgGenerator& knee_ext = generator(anderson, "knee_angle", "extension");
-  CHECK(isometricActive(knee_ext, -1.133) == doctest::Approx(209.9 * 1287.6 / 1287.6).epsilon(1e-3));
+  CHECK(isometricActive(knee_ext, -1.133) == doctest::Approx(209.9).epsilon(1e-3));
   CHECK(isometricActive(knee_ext, -1.133) > 3.0 * isometricActive(knee_ext, 0.0));
   // Plantarflexors pull the ankle toward plantarflexion (negative ankle_angle) and peak dorsiflexed.
   const MtgGenerator& pf = generator(anderson, "ankle_angle", "plantarflexion");
