@@ -198,6 +198,27 @@ void bindOcp(py::module_& m) {
       "Solve a built-in test problem on a uniform mesh; the result carries `analytic` errors.");
 
   ocp.def(
+      "transcribe_test_problem",
+      [](const std::string& name, int intervals, int degree, const std::string& scaling) {
+        const auto t = ocp::makeTestProblem(name);
+        transcription::TranscriptionOptions options;
+        options.scaling.mode = scalingOf(scaling);
+        transcription::Transcription tr(t.problem, {transcription::Mesh::uniform(intervals, degree)}, t.guess,
+                                        options);
+        std::vector<std::string> vnames, cnames;
+        for (int i = 0; i < tr.variableCount(); ++i) vnames.push_back(tr.variableName(i));
+        for (int i = 0; i < tr.constraintCount(); ++i) cnames.push_back(tr.constraintName(i));
+        return py::dict(py::arg("x0") = tr.initialPoint(), py::arg("x_lower") = tr.variableLower(),
+                        py::arg("x_upper") = tr.variableUpper(), py::arg("g_lower") = tr.constraintLower(),
+                        py::arg("g_upper") = tr.constraintUpper(), py::arg("variable_names") = vnames,
+                        py::arg("constraint_names") = cnames, py::arg("node_fractions") = tr.nodeFractions(0),
+                        py::arg("jacobian_nonzeros") = tr.jacobianRows().size(),
+                        py::arg("hessian_nonzeros") = tr.hessianRows().size());
+      },
+      py::arg("name"), py::arg("intervals") = 10, py::arg("degree") = 3, py::arg("scaling") = "bounds",
+      "The NLP of a test problem: start point, bounds and names (to rebuild it elsewhere, e.g. in CasADi).");
+
+  ocp.def(
       "check_test_problem_derivatives",
       [](const std::string& name, int intervals, int degree) {
         const auto t = ocp::makeTestProblem(name);
