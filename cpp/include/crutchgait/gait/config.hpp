@@ -1,0 +1,107 @@
+// Every choice of a crutch-gait run, with the defaults that make a minimal configuration a valid run.
+// Read and validated from TOML by crutchgait::io (config_file.hpp); the same object is built from Python.
+#pragma once
+
+#include <map>
+#include <string>
+#include <variant>
+
+namespace crutchgait::gait {
+
+struct ModelConfig {
+  std::string subject = "female_160cm_60kg";  ///< a reference subject, or "custom" (height/mass/sex)
+  double height = 0.0;                        ///< m (custom subject)
+  double mass = 0.0;                          ///< kg (custom subject)
+  std::string sex = "female";                 ///< custom subject
+  std::string file;                           ///< a full model file instead of a subject
+  std::string dimension = "2d";               ///< 2d, 2.5d, 3d
+  double crutch_length = 0.0;                 ///< handgrip to tip, m; 0 = default from height
+  double crutch_mass = 0.5;                   ///< kg
+};
+
+struct GaitPatternConfig {
+  std::string pattern = "swing-through";  ///< swing-through, three-point
+  std::string injured_side = "right";     ///< left, right
+  double stride = 1.0;                    ///< m
+  double speed = 0.6;                     ///< m/s
+  std::string periodicity = "full";       ///< full: all states but forward translation; relaxed: +-tolerance
+  double relaxed_tolerance_deg = 10.0;
+};
+
+struct ActuationConfig {
+  std::string type = "torque_tau";  ///< torque_tau, torque_jerk, mtg
+  std::string mtg_set = "default";  ///< an MTG parameter set in models/mtg; default: by the subject's sex
+  bool activation_dynamics = false;
+  double residual_force_bound = 5.0;       ///< N, pelvis translations
+  double residual_moment_bound = 5.0;      ///< N m, pelvis rotations
+  double max_torque = 300.0;               ///< N m, bound of ideal joint torques
+  std::map<std::string, double> weakness;  ///< MTG generator name -> scale of its maximum torque
+};
+
+struct WeightBearingConfig {
+  std::string mode = "bounded";    ///< bounded: the bounds below; free: the solver decides
+  double injured_foot_max = 0.3;   ///< fraction of body weight (three-point)
+  double injured_foot_min = 0.15;  ///< held while the healthy foot swings (three-point)
+  double crutch_max = 1.5;         ///< per crutch, fraction of body weight
+};
+
+struct ContactConfig {
+  std::string grf = "model";          ///< model: GRF from the contact laws; controls: GRF controls + matching
+  double foot_stiffness = 1.0e6;      ///< N/m^2, Hunt-Crossley plane-strain modulus
+  double foot_dissipation = 2.0;      ///< s/m
+  double foot_friction = 0.8;         ///< dynamic friction coefficient
+  double crutch_stiffness = 45000.0;  ///< N/m^1.5
+  double crutch_damping = 50000.0;    ///< N s/m^2.5
+};
+
+struct MeshConfig {
+  int intervals = 50;
+  int degree = 3;
+};
+
+/// Objective weights of the named terms (all divided by the distance travelled).
+struct ObjectiveConfig {
+  double effort = 1.0;          ///< torques^2 (ideal torques) or activations^2 (MTG)
+  double joint_power = 0.0;     ///< (tau qdot)^2
+  double jerk = 0.0;            ///< jerk^2 (torque_jerk) / torque rate^2 (torque_tau)
+  double accelerations = 1e-3;  ///< qddot^2
+  double residuals = 1.0;       ///< residual actuators^2
+  double grf_rate = 1e-6;       ///< rate of the vertical contact forces^2, against impact spikes
+};
+
+struct GuessConfig {
+  std::string type = "parametric";  ///< parametric, solution (a previous result), motion (a .mot/.sto/.csv)
+  std::string file;
+};
+
+struct SolverConfig {
+  double tolerance = 1e-6;
+  int max_iterations = 3000;
+  std::string linear_solver = "mumps";
+  std::string hessian = "exact";  ///< exact, limited-memory
+  int print_level = 0;            ///< Ipopt print_level; our own progress lines are always printed
+  /// Any further Ipopt option, passed through with its TOML type (string, integer or number).
+  std::map<std::string, std::variant<std::string, int, double>> ipopt;
+};
+
+struct OutputConfig {
+  std::string folder = "results/crutchgait";
+  bool plots = true;
+  bool animation = true;
+  bool overwrite = false;
+};
+
+struct GaitConfig {
+  ModelConfig model;
+  GaitPatternConfig gait;
+  ActuationConfig actuation;
+  WeightBearingConfig weight_bearing;
+  ContactConfig contact;
+  MeshConfig mesh;
+  ObjectiveConfig objective;
+  GuessConfig guess;
+  SolverConfig solver;
+  OutputConfig output;
+};
+
+}  // namespace crutchgait::gait

@@ -1,0 +1,558 @@
+#include "crutchgait/io/config_file.hpp"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <set>
+#include <sstream>
+
+#include "crutchgait/biomech/human_model.hpp"
+
+namespace crutchgait::io {
+
+using gait::GaitConfig;
+
+ConfigError::ConfigError(std::string file, std::string key, const std::string& problem)
+    : std::runtime_error(file + ": " + (key.empty() ? "" : key + ": ") + problem),
+      file_(std::move(file)),
+      key_(std::move(key)) {}
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::string number(double v) {
+  std::ostringstream s;
+  s.precision(15);
+  s << v;
+  std::string out = s.str();
+  if (out.find_first_of(".eE") == std::string::npos && std::isfinite(v)) out += ".0";
+  return out;
+}
+
+std::string quoted(const std::string& s) {
+  std::ostringstream out;
+  out << toml::value<std::string>(s);
+  return out.str();
+}
+
+std::string joined(const std::vector<std::string>& items) {
+  std::string out;
+  for (size_t i = 0; i < items.size(); ++i) out += (i ? ", " : "") + ("'" + items[i] + "'");
+  return out;
+}
+
+size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string describe(const toml::node& node) {
+  if (node.is_table()) return "a table";
+  if (node.is_array()) return "an array";
+  std::ostringstream s;
+  if (node.is_string()) s << "the string ";
+  node.visit([&s](const auto& value) { s << value; });
+  return s.str();
+}
+
+/// A key of the format: how to read it into the config, how to write it back, and its documentation.
+struct Field {
+  std::string path;
+  std::string type;
+  std::string expected;
+  std::string doc;
+  std::function<void(const toml::node&, GaitConfig&, const std::string& file)> read;
+  std::function<std::string(const GaitConfig&)> write;  ///< the TOML value
+};
+
+[[noreturn]] void wrongType(const std::string& file, const std::string& path, const std::string& wanted,
+                            const toml::node& node) {
+  throw ConfigError(file, path, "expected " + wanted + ", got " + describe(node));
+}
+
+std::string rangeText(double lo, double hi, bool lo_open) {
+  if (hi == kInf) return std::string(lo_open ? "> " : ">= ") + number(lo);
+  return std::string(lo_open ? "in (" : "in [") + number(lo) + ", " + number(hi) + "]";
+}
+
+template <class Access>
+Field numberField(std::string path, Access ref, double lo, double hi, bool lo_open, std::string doc) {
+  const std::string expected = "a number " + rangeText(lo, hi, lo_open);
+  return {path,
+          "number",
+          expected,
+          doc,
+          [=](const toml::node& node, GaitConfig& c, const std::string& file) {
+            if (!node.is_number()) wrongType(file, path, "a number", node);
+            const double v = node.value<double>().value();
+            if (!std::isfinite(v) || v < lo || v > hi || (lo_open && v == lo))
+              throw ConfigError(file, path, "value " + number(v) + " out of range: expected " + expected);
+            ref(c) = v;
+          },
+          [=](const GaitConfig& c) { return number(ref(c)); }};
+}
+
+template <class Access>
+Field integerField(std::string path, Access ref, int lo, int hi, std::string doc) {
+  const std::string expected = "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  return {path,
+          "integer",
+          expected,
+          doc,
+          [=](const toml::node& node, GaitConfig& c, const std::string& file) {
+            if (!node.is_integer()) wrongType(file, path, "an integer", node);
+            const int64_t v = node.value<int64_t>().value();
+            if (v < lo || v > hi)
+              throw ConfigError(file, path,
+                                "value " + std::to_string(v) + " out of range: expected " + expected);
+            ref(c) = static_cast<int>(v);
+          },
+          [=](const GaitConfig& c) { return std::to_string(ref(c)); }};
+}
+
+template <class Access>
+Field booleanField(std::string path, Access ref, std::string doc) {
+  return {path,
+          "boolean",
+          "true or false",
+          doc,
+          [=](const toml::node& node, GaitConfig& c, const std::string& file) {
+            if (!node.is_boolean()) wrongType(file, path, "true or false", node);
+            ref(c) = node.value<bool>().value();
+          },
+          [=](const GaitConfig& c) { return std::string(ref(c) ? "true" : "false"); }};
+}
+
+template <class Access>
+Field stringField(std::string path, Access ref, std::vector<std::string> choices, std::string doc) {
+  const std::string expected = choices.empty() ? "a string" : "one of " + joined(choices);
+  return {path,
+          choices.empty() ? "string" : "choice",
+          expected,
+          doc,
+          [=](const toml::node& node, GaitConfig& c, const std::string& file) {
+            if (!node.is_string()) wrongType(file, path, expected, node);
+            const std::string v = node.value<std::string>().value();
+            if (!choices.empty() && std::find(choices.begin(), choices.end(), v) == choices.end())
+              throw ConfigError(file, path, "unknown value '" + v + "': expected " + expected);
+            ref(c) = v;
+          },
+          [=](const GaitConfig& c) { return quoted(ref(c)); }};
+}
+
+Field weaknessField() {
+  const std::string path = "actuation.weakness";
+  return {path,
+          "table",
+          "generator name = scale factor > 0",
+          "Patient weakness: scale the maximum torque of MTG generators, e.g. knee_extension_r = 0.5.",
+          [=](const toml::node& node, GaitConfig& c, const std::string& file) {
+            const toml::table* t = node.as_table();
+            if (!t) wrongType(file, path, "a table of generator = factor", node);
+            for (const auto& [key, value] : *t) {
+              const std::string at = path + "." + std::string(key.str());
+              if (!value.is_number()) wrongType(file, at, "a number > 0", value);
+              const double f = value.value<double>().value();
+              if (!(f > 0.0) || !std::isfinite(f))
+                throw ConfigError(file, at, "value " + number(f) + " out of range: expected a number > 0");
+              c.actuation.weakness[std::string(key.str())] = f;
+            }
+          },
+          [](const GaitConfig& c) {
+            std::string out = "{";
+            for (const auto& [k, v] : c.actuation.weakness)
+              out += (out.size() > 1 ? ", " : " ") + k + " = " + number(v);
+            return out + (out.size() > 1 ? " }" : "}");
+          }};
+}
+
+Field ipoptField() {
+  const std::string path = "solver.ipopt";
+  return {path,
+          "table",
+          "option = string, integer or number",
+          "Any Ipopt option, passed through unchanged (e.g. mu_strategy = \"adaptive\").",
+          [=](const toml::node& node, GaitConfig& c, const std::string& file) {
+            const toml::table* t = node.as_table();
+            if (!t) wrongType(file, path, "a table of Ipopt options", node);
+            for (const auto& [key, value] : *t) {
+              const std::string name(key.str());
+              if (value.is_string())
+                c.solver.ipopt[name] = value.value<std::string>().value();
+              else if (value.is_integer())
+                c.solver.ipopt[name] = static_cast<int>(value.value<int64_t>().value());
+              else if (value.is_floating_point())
+                c.solver.ipopt[name] = value.value<double>().value();
+              else
+                wrongType(file, path + "." + name, "a string, integer or number", value);
+            }
+          },
+          [](const GaitConfig& c) {
+            std::string out = "{";
+            for (const auto& [k, v] : c.solver.ipopt) {
+              out += (out.size() > 1 ? ", " : " ") + k + " = ";
+              if (const auto* s = std::get_if<std::string>(&v))
+                out += quoted(*s);
+              else if (const auto* i = std::get_if<int>(&v))
+                out += std::to_string(*i);
+              else
+                out += number(std::get<double>(v));
+            }
+            return out + (out.size() > 1 ? " }" : "}");
+          }};
+}
+
+std::vector<std::string> subjectChoices() {
+  std::vector<std::string> names = biomech::referenceSubjectNames();
+  names.push_back("custom");
+  return names;
+}
+
+const std::vector<Field>& fields() {
+  static const std::vector<Field> all = [] {
+    const std::vector<std::string> linear_solvers = {"mumps", "ma27", "ma57",   "ma77",
+                                                     "ma86",  "ma97", "pardiso"};
+    return std::vector<Field>{
+        stringField(
+            "model.subject", [](auto& c) -> auto& { return c.model.subject; }, subjectChoices(),
+            "A reference subject, or custom (give height, mass, sex)."),
+        numberField(
+            "model.height", [](auto& c) -> auto& { return c.model.height; }, 0.0, 2.5, false,
+            "Body height of a custom subject [m]."),
+        numberField(
+            "model.mass", [](auto& c) -> auto& { return c.model.mass; }, 0.0, 300.0, false,
+            "Body mass of a custom subject [kg]."),
+        stringField(
+            "model.sex", [](auto& c) -> auto& { return c.model.sex; }, {"female", "male"},
+            "Sex of a custom subject (selects de Leva's segment parameters)."),
+        stringField(
+            "model.file", [](auto& c) -> auto& { return c.model.file; }, {},
+            "A full model file (TOML) to use instead of a subject; relative to this file."),
+        stringField(
+            "model.dimension", [](auto& c) -> auto& { return c.model.dimension; }, {"2d", "2.5d", "3d"},
+            "Model variant."),
+        numberField(
+            "model.crutch_length", [](auto& c) -> auto& { return c.model.crutch_length; }, 0.0, 1.5, false,
+            "Crutch handgrip-to-tip length [m]; 0 = default from body height."),
+        numberField(
+            "model.crutch_mass", [](auto& c) -> auto& { return c.model.crutch_mass; }, 0.0, 5.0, true,
+            "Mass of one crutch [kg]."),
+        stringField(
+            "gait.pattern", [](auto& c) -> auto& { return c.gait.pattern; }, {"swing-through", "three-point"},
+            "Crutch gait pattern."),
+        stringField(
+            "gait.injured_side", [](auto& c) -> auto& { return c.gait.injured_side; }, {"left", "right"},
+            "Side of the injured (non- or partially weight-bearing) leg."),
+        numberField(
+            "gait.stride", [](auto& c) -> auto& { return c.gait.stride; }, 0.1, 3.0, false,
+            "Stride length: distance travelled over one cycle [m]."),
+        numberField(
+            "gait.speed", [](auto& c) -> auto& { return c.gait.speed; }, 0.05, 3.0, false,
+            "Average forward speed [m/s]; cycle duration = stride / speed."),
+        stringField(
+            "gait.periodicity", [](auto& c) -> auto& { return c.gait.periodicity; }, {"full", "relaxed"},
+            "full: all states periodic except the forward translation; relaxed: joints end within "
+            "relaxed_tolerance_deg of their start (the reference formulation)."),
+        numberField(
+            "gait.relaxed_tolerance_deg", [](auto& c) -> auto& { return c.gait.relaxed_tolerance_deg; }, 0.0,
+            90.0, false, "Tolerance of relaxed periodicity [deg]."),
+        stringField(
+            "actuation.type", [](auto& c) -> auto& { return c.actuation.type; },
+            {"torque_tau", "torque_jerk", "mtg"},
+            "torque_tau: torques as states, their rates as controls; torque_jerk: q, qd, qdd states, "
+            "jerk and torque controls; mtg: muscle torque generator pairs."),
+        stringField(
+            "actuation.mtg_set", [](auto& c) -> auto& { return c.actuation.mtg_set; }, {},
+            "MTG parameter set (a file in models/mtg, without .toml); default: by the subject's sex."),
+        booleanField(
+            "actuation.activation_dynamics", [](auto& c) -> auto& { return c.actuation.activation_dynamics; },
+            "First-order activation dynamics for the MTGs."),
+        numberField(
+            "actuation.residual_force_bound",
+            [](auto& c) -> auto& { return c.actuation.residual_force_bound; }, 0.0, 1e4, false,
+            "Bound of the pelvis residual forces [N]."),
+        numberField(
+            "actuation.residual_moment_bound",
+            [](auto& c) -> auto& { return c.actuation.residual_moment_bound; }, 0.0, 1e4, false,
+            "Bound of the pelvis residual moments [N m]."),
+        numberField(
+            "actuation.max_torque", [](auto& c) -> auto& { return c.actuation.max_torque; }, 0.0, 1e4, true,
+            "Bound of ideal joint torques [N m]."),
+        weaknessField(),
+        stringField(
+            "weight_bearing.mode", [](auto& c) -> auto& { return c.weight_bearing.mode; },
+            {"bounded", "free"}, "bounded: the bounds below; free: the solver decides the weight bearing."),
+        numberField(
+            "weight_bearing.injured_foot_max",
+            [](auto& c) -> auto& { return c.weight_bearing.injured_foot_max; }, 0.0, 3.0, false,
+            "Upper bound of the injured foot's vertical force [body weights] (three-point)."),
+        numberField(
+            "weight_bearing.injured_foot_min",
+            [](auto& c) -> auto& { return c.weight_bearing.injured_foot_min; }, 0.0, 3.0, false,
+            "Lower bound of the injured foot's vertical force while the healthy foot swings [body weights]."),
+        numberField(
+            "weight_bearing.crutch_max", [](auto& c) -> auto& { return c.weight_bearing.crutch_max; }, 0.0,
+            5.0, false, "Upper bound of each crutch's vertical force [body weights]."),
+        stringField(
+            "contact.grf", [](auto& c) -> auto& { return c.contact.grf; }, {"model", "controls"},
+            "model: GRF from the contact laws as functions of the states; controls: GRF as controls "
+            "with 'control = contact-model GRF' constraints (the reference formulation)."),
+        numberField(
+            "contact.foot_stiffness", [](auto& c) -> auto& { return c.contact.foot_stiffness; }, 0.0, 1e10,
+            true, "Hunt-Crossley plane-strain modulus of the foot spheres [N/m^2]."),
+        numberField(
+            "contact.foot_dissipation", [](auto& c) -> auto& { return c.contact.foot_dissipation; }, 0.0,
+            100.0, false, "Hunt-Crossley dissipation of the foot spheres [s/m]."),
+        numberField(
+            "contact.foot_friction", [](auto& c) -> auto& { return c.contact.foot_friction; }, 0.0, 5.0,
+            false, "Dynamic friction coefficient of the foot spheres."),
+        numberField(
+            "contact.crutch_stiffness", [](auto& c) -> auto& { return c.contact.crutch_stiffness; }, 0.0, 1e9,
+            true, "Crutch tip stiffness k in k d^1.5 + c d^1.5 dd [N/m^1.5]."),
+        numberField(
+            "contact.crutch_damping", [](auto& c) -> auto& { return c.contact.crutch_damping; }, 0.0, 1e9,
+            false, "Crutch tip damping c [N s/m^2.5]."),
+        integerField(
+            "mesh.intervals", [](auto& c) -> auto& { return c.mesh.intervals; }, 4, 2000,
+            "Number of mesh intervals over the cycle."),
+        integerField(
+            "mesh.degree", [](auto& c) -> auto& { return c.mesh.degree; }, 1, 10,
+            "Collocation points per interval (Radau)."),
+        numberField(
+            "objective.effort", [](auto& c) -> auto& { return c.objective.effort; }, 0.0, 1e9, false,
+            "Weight of torques^2 (ideal torques) or activations^2 (MTG)."),
+        numberField(
+            "objective.joint_power", [](auto& c) -> auto& { return c.objective.joint_power; }, 0.0, 1e9,
+            false, "Weight of joint power^2."),
+        numberField(
+            "objective.jerk", [](auto& c) -> auto& { return c.objective.jerk; }, 0.0, 1e9, false,
+            "Weight of jerk^2 (torque_jerk) or torque rate^2 (torque_tau)."),
+        numberField(
+            "objective.accelerations", [](auto& c) -> auto& { return c.objective.accelerations; }, 0.0, 1e9,
+            false, "Weight of joint accelerations^2."),
+        numberField(
+            "objective.residuals", [](auto& c) -> auto& { return c.objective.residuals; }, 0.0, 1e9, false,
+            "Weight of residual actuators^2."),
+        numberField(
+            "objective.grf_rate", [](auto& c) -> auto& { return c.objective.grf_rate; }, 0.0, 1e9, false,
+            "Weight of the rate of vertical contact forces^2 (against impact spikes)."),
+        stringField(
+            "guess.type", [](auto& c) -> auto& { return c.guess.type; }, {"parametric", "solution", "motion"},
+            "parametric: built-in crutch-gait guess; solution: a previous result (any mesh); motion: a "
+            ".mot/.sto/.csv motion with named columns (e.g. normal gait, preprocessed toward crutch gait)."),
+        stringField(
+            "guess.file", [](auto& c) -> auto& { return c.guess.file; }, {},
+            "Result folder or result.json (solution), or motion file (motion); relative to this file."),
+        numberField(
+            "solver.tolerance", [](auto& c) -> auto& { return c.solver.tolerance; }, 0.0, 1.0, true,
+            "Ipopt convergence tolerance."),
+        integerField(
+            "solver.max_iterations", [](auto& c) -> auto& { return c.solver.max_iterations; }, 0, 1000000,
+            "Ipopt iteration limit."),
+        stringField(
+            "solver.linear_solver", [](auto& c) -> auto& { return c.solver.linear_solver; }, linear_solvers,
+            "Ipopt linear solver; one that is not available is an error."),
+        stringField(
+            "solver.hessian", [](auto& c) -> auto& { return c.solver.hessian; }, {"exact", "limited-memory"},
+            "Exact Hessian of the Lagrangian, or L-BFGS."),
+        integerField(
+            "solver.print_level", [](auto& c) -> auto& { return c.solver.print_level; }, 0, 12,
+            "Ipopt's own output (0: only crutchgait's progress lines)."),
+        ipoptField(),
+        stringField(
+            "output.folder", [](auto& c) -> auto& { return c.output.folder; }, {},
+            "Result folder; relative to the working directory."),
+        booleanField(
+            "output.plots", [](auto& c) -> auto& { return c.output.plots; },
+            "Write the plots after the solve."),
+        booleanField(
+            "output.animation", [](auto& c) -> auto& { return c.output.animation; },
+            "Write the stick-figure animation after the solve."),
+        booleanField(
+            "output.overwrite", [](auto& c) -> auto& { return c.output.overwrite; },
+            "Replace an existing result folder (otherwise a numbered sibling is made)."),
+    };
+  }();
+  return all;
+}
+
+const Field* findField(const std::string& path) {
+  for (const Field& f : fields())
+    if (f.path == path) return &f;
+  return nullptr;
+}
+
+/// Keys valid directly under `prefix` ("" for the top level): section names or field names.
+std::vector<std::string> keysUnder(const std::string& prefix) {
+  std::set<std::string> keys;
+  for (const Field& f : fields()) {
+    if (f.path.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string rest = f.path.substr(prefix.size());
+    keys.insert(rest.substr(0, rest.find('.')));
+  }
+  return {keys.begin(), keys.end()};
+}
+
+[[noreturn]] void unknownKey(const std::string& file, const std::string& prefix, const std::string& key) {
+  const std::vector<std::string> valid = keysUnder(prefix);
+  std::string best;
+  size_t best_distance = std::numeric_limits<size_t>::max();
+  for (const std::string& v : valid) {
+    const size_t d = editDistance(key, v);
+    if (d < best_distance) best_distance = d, best = v;
+  }
+  std::string message = "unknown key";
+  if (!best.empty() && best_distance <= std::max<size_t>(2, key.size() / 3))
+    message += " (did you mean '" + prefix + best + "'?)";
+  message += "; valid keys here: " + joined(valid);
+  throw ConfigError(file, prefix + key, message);
+}
+
+void readTable(const toml::table& table, const std::string& prefix, GaitConfig& config,
+               const std::string& file) {
+  for (const auto& [key_node, value] : table) {
+    const std::string key(key_node.str());
+    const std::string path = prefix + key;
+    if (const Field* f = findField(path)) {
+      f->read(value, config, file);
+    } else if (!keysUnder(path + ".").empty()) {
+      const toml::table* sub = value.as_table();
+      if (!sub) wrongType(file, path, "a table [" + path + "]", value);
+      readTable(*sub, path + ".", config, file);
+    } else {
+      unknownKey(file, prefix, key);
+    }
+  }
+}
+
+void check(bool ok, const std::string& file, const std::string& key, const std::string& problem) {
+  if (!ok) throw ConfigError(file, key, problem);
+}
+
+/// Body height [m] of the configured subject, or 0 when a model file decides.
+double subjectHeight(const gait::ModelConfig& m) {
+  if (!m.file.empty()) return 0.0;
+  if (m.subject == "custom") return m.height;
+  return biomech::referenceSubject(m.subject).height_m;
+}
+
+}  // namespace
+
+void validateConfig(const GaitConfig& c, const std::string& file) {
+  // Re-run every per-key check (a config built in code has not been through the reader).
+  for (const Field& f : fields()) {
+    GaitConfig copy = c;
+    const toml::table parsed = toml::parse("v = " + f.write(c), file);
+    f.read(*parsed.get("v"), copy, file);
+  }
+  const gait::ModelConfig& m = c.model;
+  if (m.subject == "custom" && m.file.empty()) {
+    check(m.height >= 0.5, file, "model.height",
+          "a custom subject needs a height in [0.5, 2.5] m, got " + number(m.height));
+    check(m.mass >= 10.0, file, "model.mass",
+          "a custom subject needs a mass in [10, 300] kg, got " + number(m.mass));
+  } else {
+    check(m.height == 0.0, file, "model.height",
+          "is set, but model.subject is '" + m.subject + "'" +
+              (m.file.empty() ? "" : " and model.file is set") +
+              ": set model.subject = \"custom\" to give your own height and mass");
+    check(m.mass == 0.0, file, "model.mass",
+          "is set, but model.subject is '" + m.subject +
+              "': set model.subject = \"custom\" to give your own mass");
+  }
+  const double height = subjectHeight(m);
+  if (height > 0.0) {
+    // With legs of length L (hip height ~0.53 H) and the pelvis no lower than 0.8 L, the feet reach at most
+    // 0.6 L ahead of and behind the hip: a stride beyond 2.4 L cannot be walked.
+    const double max_stride = 2.4 * 0.53 * height;
+    check(c.gait.stride <= max_stride, file, "gait.stride",
+          "value " + number(c.gait.stride) + " m cannot be reached by the legs of a " + number(height) +
+              " m subject (at most " + number(std::round(max_stride * 100) / 100) + " m)");
+  }
+  const gait::WeightBearingConfig& w = c.weight_bearing;
+  if (w.mode == "bounded") {
+    check(w.injured_foot_min <= w.injured_foot_max, file, "weight_bearing.injured_foot_min",
+          "value " + number(w.injured_foot_min) +
+              " is above weight_bearing.injured_foot_max = " + number(w.injured_foot_max));
+    check(2.0 * w.crutch_max >= 1.0, file, "weight_bearing.crutch_max",
+          "value " + number(w.crutch_max) +
+              ": two crutches must be able to carry body weight while the healthy foot swings (need >= 0.5)");
+    if (c.gait.pattern == "three-point")
+      check(w.injured_foot_max + 2.0 * w.crutch_max >= 1.0, file, "weight_bearing",
+            "injured_foot_max + 2 crutch_max = " + number(w.injured_foot_max + 2.0 * w.crutch_max) +
+                " body weights cannot carry body weight while the healthy foot swings (need >= 1)");
+  }
+  if (c.guess.type == "parametric")
+    check(c.guess.file.empty(), file, "guess.file",
+          "is set, but guess.type is 'parametric' (which uses no file)");
+  else
+    check(!c.guess.file.empty(), file, "guess.file", "guess.type '" + c.guess.type + "' needs a file");
+  check(!c.output.folder.empty(), file, "output.folder", "must not be empty");
+  if (c.actuation.type != "mtg")
+    check(
+        c.actuation.weakness.empty(), file, "actuation.weakness",
+        "is set, but actuation.type is '" + c.actuation.type + "': weakness scales MTG generators (use mtg)");
+}
+
+gait::GaitConfig parseConfigToml(const std::string& text, const std::string& source) {
+  toml::table table;
+  try {
+    table = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    const auto& at = e.source().begin;
+    throw ConfigError(source, "",
+                      "TOML syntax error at line " + std::to_string(at.line) + ", column " +
+                          std::to_string(at.column) + ": " + std::string(e.description()));
+  }
+  GaitConfig config;
+  readTable(table, "", config, source);
+  validateConfig(config, source);
+  return config;
+}
+
+gait::GaitConfig readConfigFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path, "", "cannot read the configuration file (missing or not readable)");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return parseConfigToml(buffer.str(), path);
+}
+
+std::string configToToml(const GaitConfig& config) {
+  std::string out = "# crutchgait configuration (every key; see docs/config.md)\n";
+  std::string section;
+  for (const Field& f : fields()) {
+    const size_t dot = f.path.rfind('.');
+    const std::string table = f.path.substr(0, dot);
+    if (table != section) {
+      out += "\n[" + table + "]\n";
+      section = table;
+    }
+    out += f.path.substr(dot + 1) + " = " + f.write(config) + "\n";
+  }
+  return out;
+}
+
+std::vector<ConfigKeyInfo> configSchema() {
+  std::vector<ConfigKeyInfo> out;
+  const GaitConfig defaults;
+  for (const Field& f : fields()) out.push_back({f.path, f.type, f.write(defaults), f.expected, f.doc});
+  return out;
+}
+
+}  // namespace crutchgait::io

@@ -1,0 +1,161 @@
+// The configuration file: defaults, round trip, and the exact error of each kind of mistake.
+#include <doctest/doctest.h>
+
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "crutchgait/io/config_file.hpp"
+
+using crutchgait::io::ConfigError;
+using crutchgait::io::configToToml;
+using crutchgait::io::parseConfigToml;
+using crutchgait::io::readConfigFile;
+
+namespace {
+
+std::string errorOf(const std::string& text) {
+  try {
+    parseConfigToml(text, "run.toml");
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+}  // namespace
+
+TEST_CASE("an empty file and a three-line file are valid runs with the documented defaults") {
+  const auto c = parseConfigToml("", "empty.toml");
+  CHECK(c.model.subject == "female_160cm_60kg");
+  CHECK(c.gait.pattern == "swing-through");
+  CHECK(c.gait.stride == 1.0);
+  CHECK(c.gait.speed == 0.6);
+  CHECK(c.mesh.intervals == 50);
+  CHECK(c.mesh.degree == 3);
+  const auto three =
+      parseConfigToml("[gait]\npattern = \"three-point\"\ninjured_side = \"left\"\n", "three.toml");
+  CHECK(three.gait.pattern == "three-point");
+  CHECK(three.gait.injured_side == "left");
+}
+
+TEST_CASE("configToToml parses back to the same configuration") {
+  auto c = parseConfigToml(
+      "[actuation]\ntype = \"mtg\"\n[actuation.weakness]\nknee_extension_r = 0.4\n"
+      "[solver.ipopt]\nmu_strategy = \"adaptive\"\nmax_cpu_time = 100.0\nacceptable_iter = 10\n"
+      "[gait]\nspeed = 0.75\n",
+      "in.toml");
+  const std::string text = configToToml(c);
+  const auto back = parseConfigToml(text, "back.toml");
+  CHECK(configToToml(back) == text);
+  CHECK(back.actuation.weakness.at("knee_extension_r") == 0.4);
+  CHECK(std::get<std::string>(back.solver.ipopt.at("mu_strategy")) == "adaptive");
+  CHECK(std::get<double>(back.solver.ipopt.at("max_cpu_time")) == 100.0);
+  CHECK(std::get<int>(back.solver.ipopt.at("acceptable_iter")) == 10);
+  CHECK(back.gait.speed == 0.75);
+}
+
+TEST_CASE("a missing file names the file") {
+  try {
+    readConfigFile("/nonexistent/run.toml");
+    FAIL("no error");
+  } catch (const ConfigError& e) {
+    CHECK(std::string(e.what()) ==
+          "/nonexistent/run.toml: cannot read the configuration file (missing or not readable)");
+  }
+}
+
+TEST_CASE("each kind of mistake gives its exact error") {
+  struct Case {
+    std::string text;
+    std::string error;
+  };
+  const std::vector<Case> cases = {
+      // unknown keys, with the closest valid key
+      {"[gait]\nstrid = 1.0\n",
+       "run.toml: gait.strid: unknown key (did you mean 'gait.stride'?); valid keys here: 'injured_side', "
+       "'pattern', 'periodicity', 'relaxed_tolerance_deg', 'speed', 'stride'"},
+      {"[gaitt]\nstride = 1.0\n",
+       "run.toml: gaitt: unknown key (did you mean 'gait'?); valid keys here: 'actuation', 'contact', "
+       "'gait', "
+       "'guess', 'mesh', 'model', 'objective', 'output', 'solver', 'weight_bearing'"},
+      {"[mesh]\nintervalls = 40\n",
+       "run.toml: mesh.intervalls: unknown key (did you mean 'mesh.intervals'?); valid keys here: 'degree', "
+       "'intervals'"},
+      {"[objective]\nzzz = 1.0\n",
+       "run.toml: objective.zzz: unknown key; valid keys here: 'accelerations', 'effort', 'grf_rate', "
+       "'jerk', 'joint_power', 'residuals'"},
+      // wrong types
+      {"[gait]\nstride = \"long\"\n", "run.toml: gait.stride: expected a number, got the string 'long'"},
+      {"[mesh]\nintervals = 50.5\n", "run.toml: mesh.intervals: expected an integer, got 50.5"},
+      {"[output]\nplots = 1\n", "run.toml: output.plots: expected true or false, got 1"},
+      {"gait = 3\n", "run.toml: gait: expected a table [gait], got 3"},
+      {"[gait]\npattern = 2\n",
+       "run.toml: gait.pattern: expected one of 'swing-through', 'three-point', got 2"},
+      {"[solver.ipopt]\nmu_init = [1, 2]\n",
+       "run.toml: solver.ipopt.mu_init: expected a string, integer or number, got an array"},
+      {"[actuation]\ntype = \"mtg\"\nweakness = 0.5\n",
+       "run.toml: actuation.weakness: expected a table of generator = factor, got 0.5"},
+      // values out of range or not among the choices
+      {"[gait]\nspeed = 0.0\n",
+       "run.toml: gait.speed: value 0.0 out of range: expected a number in [0.05, 3.0]"},
+      {"[gait]\nstride = -1\n",
+       "run.toml: gait.stride: value -1.0 out of range: expected a number in [0.1, 3.0]"},
+      {"[mesh]\ndegree = 0\n", "run.toml: mesh.degree: value 0 out of range: expected an integer in [1, 10]"},
+      {"[mesh]\nintervals = 3\n",
+       "run.toml: mesh.intervals: value 3 out of range: expected an integer in [4, 2000]"},
+      {"[solver]\ntolerance = 0\n",
+       "run.toml: solver.tolerance: value 0.0 out of range: expected a number in (0.0, 1.0]"},
+      {"[gait]\npattern = \"hopping\"\n",
+       "run.toml: gait.pattern: unknown value 'hopping': expected one of 'swing-through', 'three-point'"},
+      {"[actuation]\ntype = \"muscles\"\n",
+       "run.toml: actuation.type: unknown value 'muscles': expected one of 'torque_tau', 'torque_jerk', "
+       "'mtg'"},
+      {"[model]\ndimension = \"4d\"\n",
+       "run.toml: model.dimension: unknown value '4d': expected one of '2d', '2.5d', '3d'"},
+      {"[solver]\nlinear_solver = \"ma99\"\n",
+       "run.toml: solver.linear_solver: unknown value 'ma99': expected one of 'mumps', 'ma27', 'ma57', "
+       "'ma77', "
+       "'ma86', 'ma97', 'pardiso'"},
+      {"[actuation]\ntype = \"mtg\"\n[actuation.weakness]\nknee_extension_r = 0\n",
+       "run.toml: actuation.weakness.knee_extension_r: value 0.0 out of range: expected a number > 0"},
+      // inconsistent values
+      {"[weight_bearing]\ninjured_foot_min = 0.4\ninjured_foot_max = 0.3\n",
+       "run.toml: weight_bearing.injured_foot_min: value 0.4 is above weight_bearing.injured_foot_max = 0.3"},
+      {"[weight_bearing]\ncrutch_max = 0.3\n",
+       "run.toml: weight_bearing.crutch_max: value 0.3: two crutches must be able to carry body weight while "
+       "the "
+       "healthy foot swings (need >= 0.5)"},
+      {"[gait]\nstride = 2.5\n",
+       "run.toml: gait.stride: value 2.5 m cannot be reached by the legs of a 1.6 m subject (at most 2.04 "
+       "m)"},
+      {"[model]\nheight = 1.7\n",
+       "run.toml: model.height: is set, but model.subject is 'female_160cm_60kg': set model.subject = "
+       "\"custom\" "
+       "to give your own height and mass"},
+      {"[model]\nsubject = \"custom\"\nmass = 70.0\n",
+       "run.toml: model.height: a custom subject needs a height in [0.5, 2.5] m, got 0.0"},
+      {"[guess]\ntype = \"solution\"\n", "run.toml: guess.file: guess.type 'solution' needs a file"},
+      {"[guess]\nfile = \"old/result.json\"\n",
+       "run.toml: guess.file: is set, but guess.type is 'parametric' (which uses no file)"},
+      {"[actuation]\n[actuation.weakness]\nhip_flexion_l = 0.5\n",
+       "run.toml: actuation.weakness: is set, but actuation.type is 'torque_tau': weakness scales MTG "
+       "generators "
+       "(use mtg)"},
+      {"[model]\nsubject = \"giant\"\n",
+       "run.toml: model.subject: unknown value 'giant': expected one of 'female_160cm_60kg', "
+       "'male_185cm_80kg', "
+       "'custom'"},
+      // syntax
+      {"[gait\nstride = 1\n", "SYNTAX"},
+  };
+  CHECK(cases.size() >= 25);
+  for (const Case& c : cases) {
+    CAPTURE(c.text);
+    const std::string error = errorOf(c.text);
+    if (c.error == "SYNTAX")
+      CHECK(error.rfind("run.toml: TOML syntax error at line 1, column", 0) == 0);
+    else
+      CHECK(error == c.error);
+  }
+}
