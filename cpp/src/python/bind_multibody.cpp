@@ -7,6 +7,10 @@
 #include <memory>
 
 #include "bindings.hpp"
+#include "crutchgait/biomech/human_model.hpp"
+#include "crutchgait/io/model_file.hpp"
+#include "crutchgait/io/osim_export.hpp"
+#include "crutchgait/io/urdf_export.hpp"
 #include "crutchgait/multibody.hpp"
 #include "crutchgait/multibody/random_model.hpp"
 
@@ -288,10 +292,33 @@ py::dict pointDict(const Model& m) {
   return out;
 }
 
+biomech::Sex parseSex(const std::string& sex) {
+  if (sex == "female") return biomech::Sex::Female;
+  if (sex == "male") return biomech::Sex::Male;
+  throw py::value_error("sex: unknown value '" + sex + "': expected 'female' or 'male'");
+}
+
+std::shared_ptr<PyModel> buildModel(double height, double mass, const std::string& sex,
+                                    const std::string& dimension, double crutch_length, double crutch_mass,
+                                    const std::string& name) {
+  if (!(height >= 0.5 && height <= 2.5))
+    throw py::value_error("height: " + std::to_string(height) + " m: expected [0.5, 2.5]");
+  if (!(mass >= 10.0 && mass <= 300.0))
+    throw py::value_error("mass: " + std::to_string(mass) + " kg: expected [10, 300]");
+  biomech::CrutchOptions crutch;
+  crutch.length_m = crutch_length;
+  crutch.mass_kg = crutch_mass;
+  const biomech::Subject subject{name, height, mass, parseSex(sex)};
+  return std::make_shared<PyModel>(
+      biomech::buildHumanModelSpec(subject, biomech::parseDimension(dimension), crutch));
+}
+
 }  // namespace
 
 void bindMultibody(py::module_& m) {
   py::register_exception<ModelError>(m, "ModelError", PyExc_ValueError);
+  py::register_exception<io::ModelFileError>(m, "ModelFileError", PyExc_ValueError);
+  py::register_exception<io::ExportError>(m, "ExportError", PyExc_ValueError);
 
   py::class_<PyModel, std::shared_ptr<PyModel>>(m, "Model",
                                                 "A multibody model (constant) with its workspace.")
@@ -358,6 +385,17 @@ void bindMultibody(py::module_& m) {
       .def(
           "potential_energy", [](PyModel& p, const Array& q) { return p.energy(q, py::none()); },
           py::arg("q"), "Gravitational potential energy, zero at the world origin.")
+      .def(
+          "save",
+          [](const PyModel& p, const std::string& path) { io::writeModelFile(p.model().spec(), path); },
+          py::arg("path"), "Write the model as a TOML model file (docs/model_format.md).")
+      .def("to_toml", [](const PyModel& p) { return io::modelToToml(p.model().spec()); })
+      .def(
+          "export_urdf", [](const PyModel& p, const std::string& path) { io::writeUrdf(p.model(), path); },
+          py::arg("path"), "Write the model as URDF (e.g. for Pinocchio).")
+      .def(
+          "export_osim", [](const PyModel& p, const std::string& path) { io::writeOsim(p.model(), path); },
+          py::arg("path"), "Write the model as an OpenSim 4 .osim file.")
       .def("__repr__", [](const PyModel& p) {
         return "<crutchgait.Model '" + p.model().name() + "': " + std::to_string(p.model().numBodies()) +
                " bodies, " + std::to_string(p.model().nq()) + " coordinates>";
