@@ -131,3 +131,32 @@ TEST_CASE("per-node overrides of path-constraint and control bounds") {
       if (ph.control_time[j] >= 0.5) CHECK(std::fabs(ph.controls(j, 0)) < 1e-9);
   }
 }
+
+TEST_CASE("implicit dynamics (state derivatives as controls + residual constraints) give the same solution") {
+  const auto t = ocp::makeTestProblem("brachistochrone");
+  ocp::Problem implicit;
+  ocp::Phase& ph = implicit.addPhase("main");
+  ph.setFinalTime({0.1, 10.0});
+  ph.addState("x", {0, 10}, ocp::Bounds::fixed(0), ocp::Bounds::fixed(2));
+  ph.addState("y", {0, 10}, ocp::Bounds::fixed(0), ocp::Bounds::fixed(1));
+  ph.addState("v", {0, 20}, ocp::Bounds::fixed(0));
+  ph.addControl("theta", {0, M_PI});
+  ph.setImplicitDynamics({"rx", "ry", "rv"}, [](const auto& in, const auto& xdot, auto& r) {
+    using std::cos;
+    using std::sin;
+    r[0] = xdot[0] - in.x[2] * sin(in.u[0]);
+    r[1] = xdot[1] - in.x[2] * cos(in.u[0]);
+    r[2] = xdot[2] - 9.81 * cos(in.u[0]);
+  });
+  implicit.addMayer("time", [](const auto& e) { return e.phase(0).tf; });
+  CHECK(ph.controls().size() == 4);
+  CHECK(ph.controls()[1].name == "der(x)");
+  const auto a = solveTest(t, 8, 4);
+  ocp::TestProblem ti = t;
+  ti.problem = implicit;
+  const auto b = solveTest(ti, 8, 4);
+  REQUIRE(a.success);
+  REQUIRE(b.success);
+  CHECK(b.objective == doctest::Approx(a.objective).epsilon(1e-9));
+  CHECK((b.phases[0].states - a.phases[0].states).cwiseAbs().maxCoeff() < 1e-7);
+}

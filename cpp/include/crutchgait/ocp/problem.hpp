@@ -142,6 +142,33 @@ class Phase {
     });
   }
 
+  /// Implicit dynamics: adds one control "der(<state>)" per state declared so far (the state derivatives,
+  /// with `derivative_bounds`), the explicit dynamics xdot = der(x), and the residual path constraints
+  /// `f(const NodeInput<S>&, const Vector<S>& xdot, Vector<S>& residual) = 0`, named `residual_names`.
+  template <class F>
+  void setImplicitDynamics(const std::vector<std::string>& residual_names, F f,
+                           Bounds derivative_bounds = {}) {
+    const int nx = static_cast<int>(states_.size());
+    if (nx == 0) throw ProblemError("phase '" + name_ + "': declare the states before setImplicitDynamics");
+    if (residual_names.empty())
+      throw ProblemError("phase '" + name_ + "': implicit dynamics without residuals");
+    const int first_control = static_cast<int>(controls_.size());
+    for (int i = 0; i < nx; ++i) addControl("der(" + states_[i].name + ")", derivative_bounds);
+    const int first_path = declarePathConstraint(residual_names[0], Bounds::fixed(0.0));
+    for (std::size_t i = 1; i < residual_names.size(); ++i)
+      declarePathConstraint(residual_names[i], Bounds::fixed(0.0));
+    const int count = static_cast<int>(residual_names.size());
+    dynamics_set_ = true;
+    node_functions_.push_back(
+        [f, nx, first_control, first_path, count](const NodeInput<ADScalar>& in, NodeOutput<ADScalar>& out) {
+          const Vector<ADScalar> xdot = in.u.segment(first_control, nx);
+          out.dynamics = xdot;
+          Vector<ADScalar> residual = Vector<ADScalar>::Constant(count, nan());
+          f(in, xdot, residual);
+          out.path.segment(first_path, count) = residual;
+        });
+  }
+
   /// One path constraint `lower <= f(in) <= upper`, f returning the scalar.
   template <class F>
   void addPathConstraint(const std::string& name, Bounds bounds, F f) {
