@@ -160,3 +160,35 @@ TEST_CASE("implicit dynamics (state derivatives as controls + residual constrain
   CHECK(b.objective == doctest::Approx(a.objective).epsilon(1e-9));
   CHECK((b.phases[0].states - a.phases[0].states).cwiseAbs().maxCoeff() < 1e-7);
 }
+
+TEST_CASE("two linked phases with a free junction time solve the one-phase problem") {
+  ocp::Problem problem;
+  for (int k = 0; k < 2; ++k) {
+    ocp::Phase& ph = problem.addPhase(k == 0 ? "first" : "second");
+    ph.addState("x", {-10, 10}, k == 0 ? std::optional(ocp::Bounds::fixed(0)) : std::nullopt,
+                k == 1 ? std::optional(ocp::Bounds::fixed(1)) : std::nullopt);
+    ph.addState("v", {-10, 10}, k == 0 ? std::optional(ocp::Bounds::fixed(0)) : std::nullopt,
+                k == 1 ? std::optional(ocp::Bounds::fixed(0)) : std::nullopt);
+    ph.addControl("u", {-50, 50});
+    ph.setInitialTime(k == 0 ? ocp::Bounds::fixed(0) : ocp::Bounds{0.2, 0.8});
+    ph.setFinalTime(k == 0 ? ocp::Bounds{0.2, 0.8} : ocp::Bounds::fixed(1));
+    ph.setDynamics([](const auto& in, auto& xdot) {
+      xdot[0] = in.x[1];
+      xdot[1] = in.u[0];
+    });
+    ph.addIntegral("effort", [](const auto& in) { return 0.5 * in.u[0] * in.u[0]; });
+  }
+  problem.addLinkage(0, 1);
+  nlp::OcpSolveOptions options;
+  options.solver.ipopt.set("tol", 1e-10);
+  const auto r = nlp::solveOcp(problem, {transcription::Mesh::uniform(3, 4)}, {}, options);
+  REQUIRE(r.success);
+  CHECK(r.objective == doctest::Approx(6.0).epsilon(1e-7));
+  REQUIRE(r.objective_terms.size() == 2);
+  CHECK(r.objective_terms[0].name == "first.effort");
+  CHECK(r.phases[0].tf == doctest::Approx(r.phases[1].t0).epsilon(1e-10));
+  const auto t = ocp::makeTestProblem("min_energy");
+  for (const auto& ph : r.phases)
+    for (int j = 0; j < ph.time.size(); ++j)
+      CHECK((ph.states.row(j).transpose() - t.states(ph.time[j])).cwiseAbs().maxCoeff() < 1e-6);
+}
