@@ -401,6 +401,26 @@ void bindMultibody(py::module_& m) {
                " bodies, " + std::to_string(p.model().nq()) + " coordinates>";
       });
 
+  m.def("build_model", &buildModel, py::arg("height"), py::arg("mass"), py::arg("sex"), py::arg("dimension"),
+        py::arg("crutch_length") = 0.0, py::arg("crutch_mass") = 0.5, py::arg("name") = "subject");
+  m.def("reference_subject_names", &biomech::referenceSubjectNames);
+  m.def(
+      "reference_model",
+      [](const std::string& subject, const std::string& dimension) {
+        return std::make_shared<PyModel>(biomech::buildHumanModelSpec(biomech::referenceSubject(subject),
+                                                                      biomech::parseDimension(dimension)));
+      },
+      py::arg("subject"), py::arg("dimension"));
+  m.def(
+      "load_model",
+      [](const std::string& path) { return std::make_shared<PyModel>(io::readModelFile(path)); },
+      py::arg("path"));
+  m.def(
+      "model_from_toml",
+      [](const std::string& text, const std::string& source) {
+        return std::make_shared<PyModel>(io::parseModelToml(text, source));
+      },
+      py::arg("text"), py::arg("source") = "<string>");
   m.def(
       "_random_model",
       [](unsigned seed, int bodies) { return std::make_shared<PyModel>(randomModelSpec(seed, bodies)); },
