@@ -60,6 +60,7 @@ case "$job" in
     if [ -f "$root/scripts/requirements-bench.txt" ]; then
       "$py" -m pip install -q -r "$root/scripts/requirements-bench.txt"
     fi
+    for b in "$build_dir"/bench_*; do echo "== $b"; "$b"; done
     for b in "$root"/benchmarks/*.py; do echo "== $b"; "$py" "$b"; done
     ;;
   *)

@@ -47,14 +47,18 @@ def run(out_dir: str | Path, subject: str = "female_160cm_60kg", show=print) -> 
     out.mkdir(parents=True, exist_ok=True)
     fig, axes = plt.subplots(2, len(DIMENSIONS), figsize=(4 * len(DIMENSIONS), 8))
     show(f"crutchgait model demo — subject {subject}")
-    show(f"{'model':<8}{'coords':>7}{'bodies':>7}{'mass kg':>9}{'CoM m':>7}{'top m':>7}"
-         f"{'crutch tip z (r, l) m':>24}{'root Fy / weight':>18}")
+    show(
+        f"{'model':<8}{'coords':>7}{'bodies':>7}{'mass kg':>9}{'CoM m':>7}{'top m':>7}"
+        f"{'crutch tip z (r, l) m':>24}{'root Fy / weight':>18}"
+    )
     for column, dimension in enumerate(DIMENSIONS):
         model = reference_model(subject, dimension)
         d = describe(model)
         tips = ", ".join(f"{v:+.3f}" for v in d["crutch_tip_z_m"].values())
-        show(f"{dimension:<8}{d['coordinates']:>7}{d['bodies']:>7}{d['mass_kg']:>9.2f}{d['com_height_m']:>7.3f}"
-             f"{d['top_m']:>7.3f}{tips:>24}{d['root_vertical_force_n'] / d['weight_n']:>18.6f}")
+        show(
+            f"{dimension:<8}{d['coordinates']:>7}{d['bodies']:>7}{d['mass_kg']:>9.2f}{d['com_height_m']:>7.3f}"
+            f"{d['top_m']:>7.3f}{tips:>24}{d['root_vertical_force_n'] / d['weight_n']:>18.6f}"
+        )
         stem = out / f"{subject}_{dimension.replace('.', '_')}"
         model.save(f"{stem}.toml")
         model.export_urdf(f"{stem}.urdf")

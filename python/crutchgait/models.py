@@ -15,8 +15,16 @@ def reference_subjects() -> list[str]:
     return list(_core.reference_subject_names())
 
 
-def build_model(height: float, mass: float, sex: str = "female", dimension: str = "2d", *,
-                crutch_length: float = 0.0, crutch_mass: float = 0.5, name: str = "subject") -> Model:
+def build_model(
+    height: float,
+    mass: float,
+    sex: str = "female",
+    dimension: str = "2d",
+    *,
+    crutch_length: float = 0.0,
+    crutch_mass: float = 0.5,
+    name: str = "subject",
+) -> Model:
     """A crutch-gait model of a subject from height [m], mass [kg] and sex (de Leva 1996 segments).
 
     dimension: '2d', '2.5d' or '3d'. crutch_length: handgrip-to-tip [m], 0 = default from height.

@@ -39,8 +39,14 @@ def draw(ax, model, q, view="sagittal", alpha=1.0, linewidth=2.0):
     h, v = VIEWS[view]
     for start, end, body in segments(model, q):
         colour = "tab:green" if "crutch" in body else SIDE_COLOURS[side_of(body)]
-        ax.plot([start[h], end[h]], [start[v], end[v]], color=colour, lw=linewidth, alpha=alpha,
-                solid_capstyle="round")
+        ax.plot(
+            [start[h], end[h]],
+            [start[v], end[v]],
+            color=colour,
+            lw=linewidth,
+            alpha=alpha,
+            solid_capstyle="round",
+        )
     ax.set_aspect("equal")
     ax.axhline(0.0, color="0.6", lw=0.8) if view != "transverse" else None
     labels = {0: "x forward [m]", 1: "y up [m]", 2: "z right [m]"}

@@ -2,7 +2,6 @@
 
 import numpy as np
 import pytest
-
 from crutchgait import _core
 
 
@@ -39,7 +38,9 @@ def test_mass_matrix_is_symmetric_positive_definite_and_matches_inverse_dynamics
     for k in range(3):
         np.testing.assert_allclose(m[k], m[k].T, atol=1e-12)
         assert np.linalg.eigvalsh(m[k]).min() > 0
-        np.testing.assert_allclose(m[k] @ qdd[k] + h[k], model.inverse_dynamics(q[k], qd[k], qdd[k]), atol=1e-9)
+        np.testing.assert_allclose(
+            m[k] @ qdd[k] + h[k], model.inverse_dynamics(q[k], qd[k], qdd[k]), atol=1e-9
+        )
 
 
 def test_kinetic_energy_is_half_qd_m_qd(model):
