@@ -23,6 +23,7 @@ find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 find_package(tomlplusplus 3 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
 
 # CppAD is header-only for our use; it comes from the PyPI package cmeel-cppad, whose prefix lives next to
@@ -49,7 +50,7 @@ target_compile_definitions(crutchgait_core PUBLIC CRUTCHGAIT_VERSION="${PROJECT_
 # Ipopt headers stay private: only cpp/src/nlp includes them.
 target_compile_definitions(crutchgait_core PRIVATE HAVE_CSTDDEF)
 target_link_libraries(crutchgait_core PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT)
-target_link_libraries(crutchgait_core PUBLIC tomlplusplus::tomlplusplus)
+target_link_libraries(crutchgait_core PUBLIC tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 
 add_executable(crutchgait-solve ${CMAKE_CURRENT_SOURCE_DIR}/cpp/src/cli/main.cpp)
 target_link_libraries(crutchgait-solve PRIVATE crutchgait_core)
@@ -94,3 +95,14 @@ if(CRUTCHGAIT_BUILD_BENCHMARKS)
     target_link_libraries(${bench_name} PRIVATE crutchgait_core)
   endforeach()
 endif()
+
+# Teaching examples (short programs; the tests run them).
+file(GLOB CRUTCHGAIT_EXAMPLES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/examples/*.cpp)
+foreach(example_source ${CRUTCHGAIT_EXAMPLES})
+  get_filename_component(example_name ${example_source} NAME_WE)
+  add_executable(example_${example_name} ${example_source})
+  target_link_libraries(example_${example_name} PRIVATE crutchgait_core)
+  if(CRUTCHGAIT_BUILD_TESTS)
+    add_test(NAME example_${example_name} COMMAND example_${example_name} --check)
+  endif()
+endforeach()
