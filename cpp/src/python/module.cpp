@@ -6,4 +6,5 @@ PYBIND11_MODULE(_core, m) {
   m.attr("__version__") = CRUTCHGAIT_VERSION;
   crutchgait::python::bindMultibody(m);
   crutchgait::python::bindOcp(m);
+  crutchgait::python::bindIo(m);
 }

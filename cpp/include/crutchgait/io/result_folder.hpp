@@ -1,0 +1,30 @@
+// The result folder of a crutch-gait run: OpenSim motion/storage files, the GRF as OpenSim external loads,
+// the model (.osim and TOML), CSV twins of every table, the configuration that re-runs it, and result.json
+// with status, history, objective breakdown and summary figures. Layout and columns: docs/results.md.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "crutchgait/gait/result.hpp"
+
+namespace crutchgait::io {
+
+/// Version of the folder layout written by writeResultFolder (result.json "format_version"). Readers refuse
+/// versions above the one they know; it goes up whenever a file, a column or a key changes meaning.
+constexpr int kResultFormatVersion = 1;
+
+/// Write every file of the result folder into `dir` (created if needed; files of the same name are
+/// replaced — choose `dir` with uniqueResultFolder). Throws std::runtime_error naming the file on a write
+/// failure and std::invalid_argument naming the table when a trajectory does not match `result.time`.
+void writeResultFolder(const gait::GaitResult& result, const std::string& dir);
+
+/// The folder to write a run into, never overwriting a previous run silently: `requested` itself when it
+/// does not exist, is an empty directory, or `overwrite` is true; otherwise the first of `<requested>-2`,
+/// `<requested>-3`, ... that does not exist or is an empty directory. Trailing slashes are ignored.
+std::string uniqueResultFolder(const std::string& requested, bool overwrite);
+
+/// result.json as text (pretty-printed), as writeResultFolder writes it; `files` lists the folder's files.
+std::string resultJson(const gait::GaitResult& result, const std::vector<std::string>& files);
+
+}  // namespace crutchgait::io

@@ -1,0 +1,554 @@
+#include "crutchgait/io/result_folder.hpp"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+#include <variant>
+
+#include "crutchgait/io/config_file.hpp"
+#include "crutchgait/io/model_file.hpp"
+#include "crutchgait/io/osim_export.hpp"
+#include "xml_text.hpp"
+
+namespace crutchgait::io {
+
+namespace fs = std::filesystem;
+using gait::GaitResult;
+using gait::TimeSeries;
+using Json = nlohmann::ordered_json;
+
+namespace {
+
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+
+/// One table of the folder: written as `<stem>.sto|.mot` (OpenSim) and `<stem>.csv`.
+struct Table {
+  std::string stem;
+  std::string extension;  ///< ".sto" or ".mot"
+  bool in_degrees = false;
+  std::vector<std::string> columns;  ///< including "time"
+  std::vector<std::string> units;    ///< per column: "s", "deg", "rad", "m", "N", "N m", ... ("" = none)
+  Eigen::MatrixXd values;            ///< rows x columns
+};
+
+/// Rows to write: a row whose time equals the previous row's (a phase junction) is written once, so the
+/// files keep the strictly increasing time OpenSim's tables require.
+std::vector<Eigen::Index> distinctTimeRows(const Eigen::VectorXd& time) {
+  std::vector<Eigen::Index> rows;
+  for (Eigen::Index k = 0; k < time.size(); ++k)
+    if (rows.empty() || time(k) != time(rows.back())) rows.push_back(k);
+  return rows;
+}
+
+class TableBuilder {
+ public:
+  TableBuilder(std::string stem, std::string extension, const Eigen::VectorXd& time, bool in_degrees = false)
+      : rows_(distinctTimeRows(time)) {
+    table_.stem = std::move(stem);
+    table_.extension = std::move(extension);
+    table_.in_degrees = in_degrees;
+    add("time", "s", time, 1.0);
+  }
+  /// A column of `source` rows (before de-duplication), times `scale`.
+  void add(const std::string& name, const std::string& unit, const Eigen::VectorXd& source, double scale) {
+    Eigen::VectorXd column(static_cast<Eigen::Index>(rows_.size()));
+    for (size_t r = 0; r < rows_.size(); ++r) column(static_cast<Eigen::Index>(r)) = scale * source(rows_[r]);
+    table_.columns.push_back(name);
+    table_.units.push_back(unit);
+    columns_.push_back(std::move(column));
+  }
+  Table build() {
+    table_.values.resize(static_cast<Eigen::Index>(rows_.size()), static_cast<Eigen::Index>(columns_.size()));
+    for (size_t c = 0; c < columns_.size(); ++c)
+      table_.values.col(static_cast<Eigen::Index>(c)) = columns_[c];
+    return std::move(table_);
+  }
+
+ private:
+  std::vector<Eigen::Index> rows_;
+  std::vector<Eigen::VectorXd> columns_;
+  Table table_;
+};
+
+void requireRows(const Eigen::MatrixXd& values, Eigen::Index rows, const std::string& what) {
+  if (values.rows() != rows)
+    throw std::invalid_argument("writeResultFolder: " + what + " has " + std::to_string(values.rows()) +
+                                " rows, expected " + std::to_string(rows) +
+                                " (one per entry of result.time)");
+}
+
+void requireColumns(const TimeSeries& series, const std::string& what) {
+  if (series.values.cols() != static_cast<Eigen::Index>(series.names.size()))
+    throw std::invalid_argument("writeResultFolder: " + what + " has " +
+                                std::to_string(series.values.cols()) + " columns but " +
+                                std::to_string(series.names.size()) + " names");
+}
+
+/// Units of a quantity named after a coordinate; `order` 0 = position, 1 = rate, 2 = acceleration;
+/// `generalized_force` for torques/forces.
+std::string coordinateUnit(const multibody::Model& model, const std::string& name, int order,
+                           bool generalized_force = false) {
+  if (!model.hasCoordinate(name)) return "";
+  const bool rotation =
+      model.coordinates()[model.coordinateIndex(name)].type == multibody::MotionType::Rotation;
+  if (generalized_force) return rotation ? "N m" : "N";
+  static const char* rotation_units[] = {"rad", "rad/s", "rad/s^2"};
+  static const char* translation_units[] = {"m", "m/s", "m/s^2"};
+  return rotation ? rotation_units[order] : translation_units[order];
+}
+
+/// Units of an OCP state or control by its name: a coordinate (position), or a coordinate with a rate
+/// suffix; "" when the name says nothing (SI in any case).
+std::string ocpVariableUnit(const multibody::Model& model, const std::string& name) {
+  static const std::vector<std::pair<std::string, int>> suffixes = {
+      {"_speed", 1}, {"_u", 1}, {"_qd", 1}, {"_acceleration", 2}, {"_acc", 2}, {"_qdd", 2}};
+  if (model.hasCoordinate(name)) return coordinateUnit(model, name, 0);
+  for (const auto& [suffix, order] : suffixes)
+    if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+      return coordinateUnit(model, name.substr(0, name.size() - suffix.size()), order);
+  if (name.rfind("tau_", 0) == 0) return coordinateUnit(model, name.substr(4), 0, true);
+  return "";
+}
+
+Table coordinatesTable(const GaitResult& r, const multibody::Model& model) {
+  requireColumns(r.coordinates, "coordinates");
+  requireRows(r.coordinates.values, r.time.size(), "coordinates");
+  TableBuilder t("coordinates", ".mot", r.time, true);
+  for (size_t c = 0; c < r.coordinates.names.size(); ++c) {
+    const std::string& name = r.coordinates.names[c];
+    const std::string unit = coordinateUnit(model, name, 0);
+    const bool rotation = unit == "rad";
+    t.add(name, rotation ? "deg" : unit, r.coordinates.values.col(static_cast<Eigen::Index>(c)),
+          rotation ? kRadToDeg : 1.0);
+  }
+  return t.build();
+}
+
+Table seriesTable(const std::string& stem, const GaitResult& r, const TimeSeries& series,
+                  const std::function<std::string(const std::string&)>& unit,
+                  const std::string& suffix = "") {
+  requireColumns(series, stem);
+  requireRows(series.values, r.time.size(), stem);
+  TableBuilder t(stem, ".sto", r.time);
+  for (size_t c = 0; c < series.names.size(); ++c)
+    t.add(series.names[c] + suffix, unit(series.names[c]), series.values.col(static_cast<Eigen::Index>(c)),
+          1.0);
+  return t.build();
+}
+
+/// Torques: inverse dynamics (`<coordinate>_id`), actuators (`<coordinate>_actuator`) and pelvis
+/// residuals (`<name>_residual`) side by side.
+Table torquesTable(const GaitResult& r, const multibody::Model& model) {
+  TableBuilder t("torques", ".sto", r.time);
+  const auto addAll = [&](const TimeSeries& series, const std::string& what, const std::string& suffix) {
+    requireColumns(series, what);
+    if (series.empty()) return;
+    requireRows(series.values, r.time.size(), what);
+    for (size_t c = 0; c < series.names.size(); ++c) {
+      std::string base = series.names[c];
+      if (base.rfind("residual_", 0) == 0) base = base.substr(9);
+      std::string unit = coordinateUnit(model, base, 0, true);
+      t.add(series.names[c] + suffix, unit, series.values.col(static_cast<Eigen::Index>(c)), 1.0);
+    }
+  };
+  addAll(r.joint_torques_id, "joint_torques_id", "_id");
+  addAll(r.joint_torques_actuator, "joint_torques_actuator", "_actuator");
+  addAll(r.residuals, "residuals", "_residual");
+  return t.build();
+}
+
+/// The OCP's own variables (states at the state nodes, or controls at the collocation points) of all
+/// phases in one table: the union of the phases' names, NaN where a phase lacks a variable.
+Table ocpTable(const GaitResult& r, const multibody::Model& model, bool states) {
+  std::vector<std::string> names;
+  Eigen::Index rows = 0;
+  for (const nlp::PhaseSolution& p : r.ocp.phases) {
+    for (const std::string& n : states ? p.state_names : p.control_names)
+      if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
+    rows += states ? p.time.size() : p.control_time.size();
+  }
+  Eigen::VectorXd time(rows);
+  Eigen::MatrixXd values = Eigen::MatrixXd::Constant(rows, static_cast<Eigen::Index>(names.size()), NAN);
+  Eigen::Index row = 0;
+  for (const nlp::PhaseSolution& p : r.ocp.phases) {
+    const Eigen::VectorXd& t = states ? p.time : p.control_time;
+    const Eigen::MatrixXd& v = states ? p.states : p.controls;
+    const std::vector<std::string>& own = states ? p.state_names : p.control_names;
+    if (v.rows() != t.size() || v.cols() != static_cast<Eigen::Index>(own.size()))
+      throw std::invalid_argument("writeResultFolder: phase '" + p.name + "' " +
+                                  (states ? "states" : "controls") + " are " + std::to_string(v.rows()) +
+                                  " x " + std::to_string(v.cols()) + ", expected " +
+                                  std::to_string(t.size()) + " x " + std::to_string(own.size()));
+    for (Eigen::Index k = 0; k < t.size(); ++k, ++row) {
+      time(row) = t(k);
+      for (size_t c = 0; c < own.size(); ++c) {
+        const auto col = std::find(names.begin(), names.end(), own[c]) - names.begin();
+        values(row, col) = v(k, static_cast<Eigen::Index>(c));
+      }
+    }
+  }
+  TableBuilder b(states ? "states" : "controls", ".sto", time);
+  for (size_t c = 0; c < names.size(); ++c)
+    b.add(names[c], ocpVariableUnit(model, names[c]), values.col(static_cast<Eigen::Index>(c)), 1.0);
+  return b.build();
+}
+
+/// GRF in OpenSim's external-loads layout: `<contact>_force_v{x,y,z}`, `<contact>_force_p{x,y,z}`,
+/// `<contact>_torque_{x,y,z}`, world frame.
+Table grfTable(const GaitResult& r) {
+  TableBuilder t("grf", ".mot", r.time);
+  static const char axes[] = {'x', 'y', 'z'};
+  for (const gait::ContactTrajectory& c : r.contacts) {
+    for (const auto* m : {&c.force, &c.point, &c.torque}) {
+      requireRows(*m, r.time.size(), "contact '" + c.name + "'");
+      if (m->cols() != 3)
+        throw std::invalid_argument("writeResultFolder: contact '" + c.name + "' has " +
+                                    std::to_string(m->cols()) + " columns, expected 3 (x, y, z)");
+    }
+    for (int a = 0; a < 3; ++a) t.add(c.name + "_force_v" + axes[a], "N", c.force.col(a), 1.0);
+    for (int a = 0; a < 3; ++a) t.add(c.name + "_force_p" + axes[a], "m", c.point.col(a), 1.0);
+    for (int a = 0; a < 3; ++a) t.add(c.name + "_torque_" + axes[a], "N m", c.torque.col(a), 1.0);
+  }
+  return t.build();
+}
+
+std::string headerValue(double v) {
+  return detail::number(v);
+}
+
+/// OpenSim storage text (version 1): name line, key=value lines (OpenSim keeps unknown keys as metadata),
+/// endheader, the column names, tab-separated rows.
+std::string storageText(const Table& t, const GaitResult& r) {
+  std::ostringstream out;
+  out << t.stem << "\nversion=1\nnRows=" << t.values.rows() << "\nnColumns=" << t.values.cols()
+      << "\ninDegrees=" << (t.in_degrees ? "yes" : "no") << "\nsuccess=" << (r.success() ? "true" : "false")
+      << "\nstatus=" << r.ocp.status_text << "\nobjective=" << headerValue(r.ocp.objective)
+      << "\niterations=" << r.ocp.iterations << "\nunits=SI" << (t.in_degrees ? ", rotations in degrees" : "")
+      << "\nendheader\n";
+  for (size_t c = 0; c < t.columns.size(); ++c) out << (c ? "\t" : "") << t.columns[c];
+  out << "\n";
+  for (Eigen::Index i = 0; i < t.values.rows(); ++i) {
+    for (Eigen::Index j = 0; j < t.values.cols(); ++j)
+      out << (j ? "\t" : "") << detail::number(t.values(i, j));
+    out << "\n";
+  }
+  return out.str();
+}
+
+/// "N m" -> "Nm", "rad/s^2" -> "rad_per_s2": a unit as a suffix of a CSV column name.
+std::string unitSuffix(const std::string& unit) {
+  std::string out;
+  for (size_t i = 0; i < unit.size(); ++i) {
+    const char ch = unit[i];
+    if (ch == ' ' || ch == '^') continue;
+    if (ch == '/')
+      out += "_per_";
+    else
+      out += ch;
+  }
+  return out;
+}
+
+std::string csvField(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char ch : text) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return out + "\"";
+}
+
+std::string csvText(const Table& t) {
+  std::ostringstream out;
+  for (size_t c = 0; c < t.columns.size(); ++c)
+    out << (c ? "," : "")
+        << csvField(t.columns[c] + (t.units[c].empty() ? "" : "_" + unitSuffix(t.units[c])));
+  out << "\n";
+  for (Eigen::Index i = 0; i < t.values.rows(); ++i) {
+    for (Eigen::Index j = 0; j < t.values.cols(); ++j)
+      out << (j ? "," : "") << detail::number(t.values(i, j));
+    out << "\n";
+  }
+  return out.str();
+}
+
+/// The body a contact's force acts on: the body carrying the contact's own point (crutch tip, heel).
+std::string contactBody(const gait::ContactTrajectory& c, const multibody::Model& model) {
+  if (model.hasBody(c.name)) return c.name;
+  const std::string s = c.side == "left" ? "_l" : "_r";
+  const std::string point = c.kind == "crutch" ? "crutch_tip" + s : "heel" + s;
+  const int p = model.pointIndex(point);
+  if (p >= 0) return model.bodies()[model.pointBody(p)].name;
+  const std::string body = c.kind == "crutch" ? "crutch" + s : "calcn" + s;
+  if (model.hasBody(body)) return body;
+  throw std::invalid_argument("writeResultFolder: contact '" + c.name + "' (kind '" + c.kind + "', side '" +
+                              c.side + "'): no body found to apply it to (looked for point '" + point +
+                              "' and body '" + body + "')");
+}
+
+std::string externalLoadsXml(const GaitResult& r, const multibody::Model& model) {
+  std::ostringstream out;
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\" ?>\n<OpenSimDocument Version=\"40000\">\n"
+      << "  <ExternalLoads name=\"crutchgait_grf\">\n    <objects>\n";
+  for (const gait::ContactTrajectory& c : r.contacts) {
+    const std::string name = detail::xmlEscape(c.name);
+    out << "      <ExternalForce name=\"" << name << "\">\n"
+        << "        <applied_to_body>" << detail::xmlEscape(contactBody(c, model)) << "</applied_to_body>\n"
+        << "        <force_expressed_in_body>ground</force_expressed_in_body>\n"
+        << "        <point_expressed_in_body>ground</point_expressed_in_body>\n"
+        << "        <force_identifier>" << name << "_force_v</force_identifier>\n"
+        << "        <point_identifier>" << name << "_force_p</point_identifier>\n"
+        << "        <torque_identifier>" << name << "_torque_</torque_identifier>\n"
+        << "        <data_source_name>grf.mot</data_source_name>\n"
+        << "      </ExternalForce>\n";
+  }
+  out << "    </objects>\n    <groups />\n    <datafile>grf.mot</datafile>\n  </ExternalLoads>\n"
+      << "</OpenSimDocument>\n";
+  return out.str();
+}
+
+Json configJson(const gait::GaitConfig& config) {
+  std::ostringstream text;
+  text << toml::json_formatter{toml::parse(configToToml(config))};
+  return Json::parse(text.str());
+}
+
+/// Mean over the cycle (trapezoidal rule in time) of a sampled signal.
+double cycleMean(const Eigen::VectorXd& time, const Eigen::VectorXd& v) {
+  if (time.size() < 2 || time(time.size() - 1) == time(0)) return v.size() ? v.mean() : 0.0;
+  double integral = 0.0;
+  for (Eigen::Index k = 1; k < time.size(); ++k)
+    integral += 0.5 * (v(k) + v(k - 1)) * (time(k) - time(k - 1));
+  return integral / (time(time.size() - 1) - time(0));
+}
+
+double ratio(double value, double reference) {
+  return reference > 0.0 ? value / reference : NAN;
+}
+
+/// A number as JSON; NaN and infinities (which JSON lacks) become null.
+Json number(double v) {
+  return std::isfinite(v) ? Json(v) : Json(nullptr);
+}
+
+Json historyJson(const std::vector<nlp::IterationRecord>& history) {
+  Json out = Json::array();
+  for (const nlp::IterationRecord& h : history)
+    out.push_back({{"iteration", h.iteration},
+                   {"objective", number(h.objective)},
+                   {"inf_pr", number(h.primal_infeasibility)},
+                   {"inf_du", number(h.dual_infeasibility)},
+                   {"mu", number(h.barrier_parameter)},
+                   {"step_norm", number(h.step_norm)},
+                   {"regularization", number(h.regularization)},
+                   {"alpha_du", number(h.dual_step)},
+                   {"alpha_pr", number(h.primal_step)},
+                   {"line_search_trials", h.line_search_trials},
+                   {"restoration", h.restoration}});
+  return out;
+}
+
+Json solverJson(const GaitResult& r) {
+  const nlp::NlpSolution& s = r.ocp.nlp;
+  Json ipopt = Json::object();
+  for (const auto& [name, value] : r.config.solver.ipopt)
+    std::visit([&ipopt, &name = name](const auto& v) { ipopt[name] = v; }, value);
+  const nlp::Timing& t = s.timing;
+  return {{"linear_solver", s.linear_solver.empty() ? r.config.solver.linear_solver : s.linear_solver},
+          {"hessian_approximation",
+           s.hessian_approximation.empty() ? r.config.solver.hessian : s.hessian_approximation},
+          {"tolerance", r.config.solver.tolerance},
+          {"max_iterations", r.config.solver.max_iterations},
+          {"ipopt_options", ipopt},
+          {"stop_reason", s.stop_reason},
+          {"error", s.error},
+          {"variables", r.ocp.variables},
+          {"constraints", r.ocp.constraints},
+          {"jacobian_nonzeros", r.ocp.jacobian_nonzeros},
+          {"hessian_nonzeros", r.ocp.hessian_nonzeros},
+          {"evaluations",
+           {{"objective", t.objective_evaluations},
+            {"gradient", t.gradient_evaluations},
+            {"constraints", t.constraint_evaluations},
+            {"jacobian", t.jacobian_evaluations},
+            {"hessian", t.hessian_evaluations}}}};
+}
+
+Json contactSummaries(const GaitResult& r, const multibody::Model& model, Json& peaks, Json& mean_grf) {
+  Json contacts = Json::array();
+  peaks = Json::object();
+  const Eigen::Index n = r.time.size();
+  Eigen::VectorXd total_x = Eigen::VectorXd::Zero(n), total_y = Eigen::VectorXd::Zero(n);
+  Json per_contact = Json::object();
+  const double duration = n ? r.time(n - 1) - r.time(0) : 0.0;
+  for (const gait::ContactTrajectory& c : r.contacts) {
+    contacts.push_back({{"name", c.name},
+                        {"kind", c.kind},
+                        {"side", c.side},
+                        {"role", c.role},
+                        {"body", contactBody(c, model)}});
+    Eigen::Index at = 0;
+    const double peak = n ? c.force.col(1).maxCoeff(&at) : 0.0;
+    peaks[c.name] = {
+        {"vertical_n", number(peak)},
+        {"vertical_bw", number(ratio(peak, r.body_weight_n))},
+        {"time_s", n ? r.time(at) : 0.0},
+        {"gait_cycle_percent", duration > 0 ? 100.0 * (r.time(at) - r.time(0)) / duration : 0.0}};
+    const double mean_y = cycleMean(r.time, c.force.col(1));
+    per_contact[c.name] = {{"vertical_n", number(mean_y)},
+                           {"vertical_sw", number(ratio(mean_y, r.system_weight_n))}};
+    total_x += c.force.col(0);
+    total_y += c.force.col(1);
+  }
+  const double mean_x = cycleMean(r.time, total_x), mean_y = cycleMean(r.time, total_y);
+  mean_grf = {{"vertical_n", number(mean_y)},
+              {"vertical_sw", number(ratio(mean_y, r.system_weight_n))},
+              {"horizontal_n", number(mean_x)},
+              {"horizontal_sw", number(ratio(mean_x, r.system_weight_n))},
+              {"per_contact", per_contact}};
+  return contacts;
+}
+
+/// Every table's columns and units, so readers convert without knowing the model.
+Json tablesJson(const std::vector<Table>& tables) {
+  Json out = Json::object();
+  for (const Table& t : tables)
+    out[t.stem + t.extension] = {{"in_degrees", t.in_degrees}, {"columns", t.columns}, {"units", t.units}};
+  return out;
+}
+
+Json resultDocument(const GaitResult& r, const multibody::Model& model, const std::vector<Table>& tables,
+                    const std::vector<std::string>& files, const std::vector<std::string>& extra_warnings) {
+  Json terms = Json::object();
+  for (const transcription::TermValue& t : r.ocp.objective_terms) terms[t.name] = number(t.value);
+  Json violations = Json::array();
+  for (const nlp::Violation& v : r.ocp.worst_violations)
+    violations.push_back({{"name", v.name},
+                          {"value", number(v.value)},
+                          {"lower", number(v.lower)},
+                          {"upper", number(v.upper)},
+                          {"violation", number(v.violation)}});
+  Json versions = Json::object();
+  versions["crutchgait"] = CRUTCHGAIT_VERSION;
+  for (const auto& [k, v] : r.versions) versions[k] = v;
+  Json peaks, mean_grf;
+  const Json contacts = contactSummaries(r, model, peaks, mean_grf);
+  std::vector<std::string> warnings = r.ocp.warnings;
+  warnings.insert(warnings.end(), extra_warnings.begin(), extra_warnings.end());
+  Json parameters = Json::object();
+  for (const auto& [k, v] : r.ocp.parameters) parameters[k] = number(v);
+  const Eigen::Index n = r.time.size();
+  return {{"format_version", kResultFormatVersion},
+          {"success", r.success()},
+          {"status", r.ocp.status_text},
+          {"iterations", r.ocp.iterations},
+          {"objective", number(r.ocp.objective)},
+          {"objective_terms", terms},
+          {"max_violation", number(r.ocp.max_violation)},
+          {"solve_time_s", r.ocp.nlp.timing.total},
+          {"nlp_evaluation_time_s", r.ocp.nlp.timing.nlp_evaluation},
+          {"solver_time_s", r.ocp.nlp.timing.solver},
+          {"body_weight_n", r.body_weight_n},
+          {"system_weight_n", r.system_weight_n},
+          {"distance_m", r.distance_m},
+          {"duration_s", n ? r.time(n - 1) - r.time(0) : 0.0},
+          {"samples", n},
+          {"model", model.name()},
+          {"contacts", contacts},
+          {"peaks", peaks},
+          {"mean_grf", mean_grf},
+          {"parameters", parameters},
+          {"worst_violations", violations},
+          {"warnings", warnings},
+          {"config", configJson(r.config)},
+          {"versions", versions},
+          {"solver", solverJson(r)},
+          {"history", historyJson(r.ocp.nlp.history)},
+          {"tables", tablesJson(tables)},
+          {"files", files}};
+}
+
+bool isEmptyOrMissing(const fs::path& p) {
+  std::error_code ec;
+  if (!fs::exists(p, ec)) return true;
+  return fs::is_directory(p, ec) && fs::is_empty(p, ec);
+}
+
+std::vector<Table> resultTables(const GaitResult& r, const multibody::Model& model) {
+  std::vector<Table> tables;
+  tables.push_back(coordinatesTable(r, model));
+  if (!r.speeds.empty())
+    tables.push_back(seriesTable("speeds", r, r.speeds,
+                                 [&](const std::string& n) { return coordinateUnit(model, n, 1); }));
+  if (!r.accelerations.empty())
+    tables.push_back(seriesTable("accelerations", r, r.accelerations,
+                                 [&](const std::string& n) { return coordinateUnit(model, n, 2); }));
+  if (!r.ocp.phases.empty()) {
+    tables.push_back(ocpTable(r, model, true));
+    tables.push_back(ocpTable(r, model, false));
+  }
+  tables.push_back(grfTable(r));
+  tables.push_back(torquesTable(r, model));
+  if (!r.activations.empty())
+    tables.push_back(seriesTable("activations", r, r.activations, [](const std::string&) { return ""; }));
+  if (!r.mtg_components.empty())
+    tables.push_back(
+        seriesTable("mtg_components", r, r.mtg_components, [](const std::string&) { return "N m"; }));
+  return tables;
+}
+
+}  // namespace
+
+std::string uniqueResultFolder(const std::string& requested, bool overwrite) {
+  std::string base = requested;
+  while (base.size() > 1 && (base.back() == '/' || base.back() == '\\')) base.pop_back();
+  if (base.empty()) throw std::invalid_argument("uniqueResultFolder: the requested folder name is empty");
+  if (overwrite || isEmptyOrMissing(base)) return base;
+  for (int k = 2;; ++k) {
+    const std::string candidate = base + "-" + std::to_string(k);
+    if (isEmptyOrMissing(candidate)) return candidate;
+  }
+}
+
+std::string resultJson(const GaitResult& result, const std::vector<std::string>& files) {
+  const multibody::Model model(result.model);
+  return resultDocument(result, model, resultTables(result, model), files, {}).dump(2) + "\n";
+}
+
+void writeResultFolder(const GaitResult& result, const std::string& dir) {
+  const multibody::Model model(result.model);
+  const std::vector<Table> tables = resultTables(result, model);  // validates before anything is written
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir))
+    throw std::runtime_error("writeResultFolder: cannot create the folder '" + dir + "': " + ec.message());
+  const fs::path root(dir);
+  std::vector<std::string> files;
+  const auto write = [&](const std::string& name, const std::string& text, const std::string& what) {
+    detail::writeTextFile(text, (root / name).string(), what);
+    files.push_back(name);
+  };
+  for (const Table& t : tables) {
+    write(t.stem + t.extension, storageText(t, result), "OpenSim " + t.stem + " table");
+    write(t.stem + ".csv", csvText(t), t.stem + " table (CSV)");
+  }
+  write("external_loads.xml", externalLoadsXml(result, model), "OpenSim external loads");
+  std::vector<std::string> warnings;
+  try {
+    write("model.osim", modelToOsim(model), "OpenSim model");
+  } catch (const ExportError& e) {
+    warnings.push_back(std::string("model.osim not written: ") + e.what());
+  }
+  write("model.toml", modelToToml(result.model), "model file");
+  write("config.toml", configToToml(result.config), "configuration");
+  files.push_back("result.json");
+  detail::writeTextFile(resultDocument(result, model, tables, files, warnings).dump(2) + "\n",
+                        (root / "result.json").string(), "result metadata");
+}
+
+}  // namespace crutchgait::io
