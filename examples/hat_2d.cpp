@@ -1,17 +1,16 @@
-// Teaching example 2: a planar HAT (head-arms-trunk) on legs, standing up from a squat.
+// Teaching example 2: a planar HAT (head-arms-trunk) on legs, standing up from a half squat.
 //
 // Model: feet welded to the ground, both legs lumped into one (double mass and inertia), a rigid HAT
 // (trunk + head + hanging arms, welded together) on top: 3 degrees of freedom, OpenSim names and signs
 // (ankle_angle + dorsiflexion, knee_angle + extension, hip_flexion + flexion). Segment parameters: de Leva
 // for the 185 cm / 80 kg reference subject. Torque-driven: one joint torque per coordinate.
-// Problem: from a squat at rest to upright standing at rest in 1.2 s, minimising Σ(τ/100 N·m)² with the
+// Problem: from a half squat at rest to upright standing at rest in 1.2 s, minimising Σ(τ/100 N·m)² with the
 // joint ranges as state bounds and the centre of mass kept over the foot (balance).
 // Run: example_hat_2d [--check] [--csv FILE]
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <fstream>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -20,6 +19,7 @@
 #include "crutchgait/biomech/human_model.hpp"
 #include "crutchgait/multibody.hpp"
 #include "crutchgait/nlp/ocp_solver.hpp"
+#include "example_support.hpp"
 
 using namespace crutchgait;
 namespace bio = crutchgait::biomech;
@@ -28,7 +28,7 @@ using ocp::Bounds;
 using Seg = bio::DeLevaSegment;
 
 const std::vector<std::string> kJoints = {"ankle_angle", "knee_angle", "hip_flexion"};
-const Eigen::Vector3d kSquat(0.40, -1.30, 1.50);  // start posture [rad]: 23° dorsiflexion, 74°/86° flexion
+const Eigen::Vector3d kSquat(0.40, -1.30, 1.50);  // half squat [rad]: 23° dorsiflexion, 74°/86° flexion
 constexpr double kDuration = 1.2;                 // s
 constexpr double kTorqueScale = 100.0;            // N·m: the objective is Σ(τ/100)²
 
@@ -89,18 +89,12 @@ S comForward(const mb::Model& model, const mb::VectorX<S>& q) {  // horizontal C
 }
 
 int main(int argc, char** argv) {
-  bool check = false;
-  std::string csv;
-  for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--check"))
-      check = true;
-    else if (!std::strcmp(argv[i], "--csv") && i + 1 < argc)
-      csv = argv[++i];
-    else
-      return std::fprintf(stderr, "usage: %s [--check] [--csv FILE]\n", argv[0]), 2;
-  }
+  const examples::Arguments args(argc, argv);
   double heel_x = 0, toe_x = 0;
-  const mb::Model model = buildHatModel(bio::referenceSubject("male_185cm_80kg"), heel_x, toe_x);
+  const bio::Subject subject = bio::referenceSubject("male_185cm_80kg");
+  const mb::Model model = buildHatModel(subject, heel_x, toe_x);
+  const double head_length =
+      bio::segmentParameters(Seg::HeadToCervicale, subject.sex, subject.height_m, subject.mass_kg).length;
 
   // ---- 2. The problem. States: the 3 angles (ranges from the model) and velocities; controls: the joint
   // torques. Implicit dynamics: the engine adds the controls der(q), der(qd); the residuals say
@@ -108,10 +102,10 @@ int main(int argc, char** argv) {
   ocp::Problem problem;
   ocp::Phase& ph = problem.addPhase("stand_up");
   ph.setFinalTime(Bounds::fixed(kDuration));
-  for (int i = 0; i < 3; ++i) {
+  for (int i = 0; i < 3; ++i) {  // squat at rest -> upright (all angles 0) at rest
     const auto& c = model.coordinates()[i];
-    ph.addState(c.name, {c.lower, c.upper}, Bounds::fixed(kSquat[i]),
-                Bounds::fixed(0.0));  // squat -> upright
+    if (c.name != kJoints[i]) throw std::logic_error("coordinate order: " + c.name + " vs " + kJoints[i]);
+    ph.addState(c.name, {c.lower, c.upper}, Bounds::fixed(kSquat[i]), Bounds::fixed(0.0));
   }
   for (int i = 0; i < 3; ++i)
     ph.addState(kJoints[i] + "_speed", {-10, 10}, Bounds::fixed(0), Bounds::fixed(0));
@@ -161,45 +155,43 @@ int main(int argc, char** argv) {
   std::printf("\nCoM forward: start %.3f m, end %.3f m (foot %.3f..%.3f m); max violation %.1e\n",
               comForward<double>(model, q0), comForward<double>(model, q_end), heel_x, toe_x,
               r.max_violation);
-  if (!csv.empty()) {
-    std::ofstream f(csv);
-    f << "t,ankle_angle,knee_angle,hip_flexion,ankle_torque,knee_torque,hip_torque\n";
-    for (int j = 0; j < s.controls.rows(); ++j)
-      f << s.time[j] << ',' << s.states(j, 0) << ',' << s.states(j, 1) << ',' << s.states(j, 2) << ','
-        << s.controls(j, 0) << ',' << s.controls(j, 1) << ',' << s.controls(j, 2) << '\n';
-  }
-  if (!check) return 0;
+  if (!args.csv.empty()) examples::writeCsv(s, args.csv);
+  if (!args.check) return 0;
 
-  // ---- 5. Checks: optimal; upright and still at the end (head at standing height, from the kinematics);
-  // the torques reproduce the motion, checked with a second algorithm (forward dynamics, CRBA) in doubles.
-  int failures = 0;
-  auto expect = [&](bool ok, const char* what) {
-    if (!ok) ++failures, std::printf("CHECK FAILED: %s\n", what);
-  };
-  expect(r.status_text == "optimal", "status is not optimal");
+  // ---- 5. Checks: optimal; the end posture from the kinematics (vertex of the head at full stature, above
+  // the ankle; start in a squat); the torques reproduce the motion: inverse dynamics of the solution equals
+  // them, and a second algorithm (forward dynamics, CRBA) maps them back to the accelerations.
+  examples::Checks checks;
+  checks.expect(r.status_text == "optimal", "status is not optimal");
   mb::Data<double> data(model);
-  auto headTop = [&](const Eigen::VectorXd& q) {
+  auto vertex = [&](const Eigen::VectorXd& q) {  // top of the head
     mb::forwardKinematics<double>(model, data, q);
-    const int head = model.bodyIndex("head");
-    return mb::bodyPointPosition<double>(model, data, head, mb::Vec3(0, 0.2, 0));
+    return mb::bodyPointPosition<double>(model, data, model.bodyIndex("head"), mb::Vec3(0, head_length, 0));
   };
-  const mb::Vec3 top_end = headTop(q_end), top_upright = headTop(Eigen::VectorXd::Zero(3));
-  expect((top_end - top_upright).norm() < 1e-6, "end posture is not upright standing");
-  expect(headTop(q0).y() < top_upright.y() - 0.2, "start posture is not a squat");
-  expect(s.states.row(s.time.size() - 1).tail(3).norm() < 1e-6, "not at rest at the end");
-  double fd_error = 0, com_margin = 1e9;
+  std::printf("head vertex: start %.3f m, end %.3f m high (stature %.3f m)\n", vertex(q0).y(),
+              vertex(q_end).y(), subject.height_m);
+  checks.expect(
+      std::abs(vertex(q_end).y() / subject.height_m - 1) < 0.03 && std::abs(vertex(q_end).x()) < 1e-6,
+      "end posture: not standing upright at full height");
+  checks.expect(vertex(q0).y() < 0.85 * subject.height_m, "start posture is not a squat");
+  checks.expect(s.states.row(s.time.size() - 1).tail(3).norm() < 1e-6, "not at rest at the end");
+  double id_error = 0, fd_error = 0, com_margin = 1e9;
   const int qdd_col = s.controlColumn("der(ankle_angle_speed)");
   for (int j = 0; j < s.controls.rows(); ++j) {
     const Eigen::VectorXd q = s.states.row(j).head(3), qd = s.states.row(j).tail(3);
     const Eigen::VectorXd tau = s.controls.row(j).head(3), qdd = s.controls.row(j).segment(qdd_col, 3);
+    id_error = std::max(id_error,
+                        (mb::inverseDynamics<double>(model, data, q, qd, qdd) - tau).cwiseAbs().maxCoeff());
     fd_error = std::max(fd_error,
                         (mb::forwardDynamics<double>(model, data, q, qd, tau) - qdd).cwiseAbs().maxCoeff());
     const double x = comForward<double>(model, q);
     com_margin = std::min({com_margin, x - heel_x, toe_x - x});
   }
-  std::printf("forward dynamics of the torques vs accelerations: max error %.1e rad/s²\n", fd_error);
-  expect(fd_error < 1e-5, "forward dynamics of the actuator torques != solution accelerations");
-  expect(com_margin > -1e-6, "centre of mass left the foot");
-  std::printf(failures ? "%d check(s) failed\n" : "all checks passed\n", failures);
-  return failures ? 1 : 0;
+  std::printf(
+      "ID torques vs actuator torques: max error %.1e N·m; forward dynamics vs accelerations: %.1e rad/s²\n",
+      id_error, fd_error);
+  checks.expect(id_error < 1e-4, "inverse dynamics of the solution != actuator torques");
+  checks.expect(fd_error < 1e-5, "forward dynamics of the actuator torques != solution accelerations");
+  checks.expect(com_margin > -1e-6, "centre of mass left the foot");
+  return checks.exitCode();
 }
