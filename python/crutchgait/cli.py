@@ -1,37 +1,173 @@
-"""The `crutchgait` command line."""
+"""The `crutchgait` command line (also `python -m crutchgait`).
+
+Exit codes: 0 success, 2 user error (bad configuration, arguments or missing files: a message, no
+traceback), 3 solver failure (`solve`)."""
 
 from __future__ import annotations
 
 import argparse
+import platform
 import sys
+from pathlib import Path
+
+EXIT_OK = 0
+EXIT_USER_ERROR = 2
+EXIT_SOLVER_FAILURE = 3
+
+
+class UserError(Exception):
+    """A mistake of the user: reported as one line, exit code 2."""
+
+
+def models_dir() -> Path | None:
+    """The shipped models/ folder: inside the installed package, or at the repository root."""
+    from . import _core
+
+    here = Path(__file__).resolve().parent
+    for candidate in (here / "models", here.parents[1] / "models", Path(_core.MODELS_DIR)):
+        if (candidate / "mtg").is_dir():
+            return candidate
+    return None
 
 
 def _info(_args) -> int:
-    from . import __version__, reference_subjects
+    import matplotlib
+    import numpy
+
+    from . import __version__, _core, reference_subjects
 
     print(f"crutchgait {__version__}")
+    print(
+        f"python {platform.python_version()}, numpy {numpy.__version__}, matplotlib {matplotlib.__version__}"
+    )
+    print("linear solvers: " + ", ".join(_core.available_linear_solvers()))
     print("reference subjects: " + ", ".join(reference_subjects()))
-    return 0
+    folder = models_dir()
+    if folder is None:
+        print("models folder: not found")
+    else:
+        sets = sorted(p.stem for p in (folder / "mtg").glob("*.toml"))
+        print(f"models folder: {folder}")
+        print("MTG sets: " + ", ".join(s for s in sets if not s.startswith("passive_")))
+        print("passive-torque sets: " + ", ".join(s for s in sets if s.startswith("passive_")))
+    print(f"result format version: {_core.RESULT_FORMAT_VERSION}")
+    return EXIT_OK
 
 
 def _demo(args) -> int:
     from .demo import run
 
     run(args.output, subject=args.subject)
-    return 0
+    return EXIT_OK
 
 
-def main(argv=None) -> int:
+def _check(args) -> int:
+    from .config import load_config
+
+    config = load_config(args.config)
+    print(f"OK: {config.summary()}")
+    return EXIT_OK
+
+
+def _load(folder: str):
+    from .results import load_result
+
+    return load_result(folder)
+
+
+def _plot(args) -> int:
+    from .plots import plot_all
+
+    result = _load(args.result_dir)
+    written = plot_all(result, args.output, formats=args.format)
+    print(f"wrote {len(written)} files into {written[0].parent if written else args.output}")
+    return EXIT_OK
+
+
+def _animate(args) -> int:
+    from .animation import animate, frame_strip
+
+    result = _load(args.result_dir)
+    formats = ["gif"] if args.no_mp4 else ["gif", "mp4"]
+    files = animate(result, args.output, fps=args.fps, frames=args.frames, formats=formats)
+    strip = frame_strip(result, Path(args.output) / "frames.png" if args.output else None)
+    for path in [*files["written"], strip]:
+        print(f"wrote {path}")
+    for fmt, reason in files["skipped"].items():
+        print(f"skipped {fmt}: {reason}")
+    return EXIT_OK
+
+
+def _compare(args) -> int:
+    from .plots import compare
+
+    if args.labels and len(args.labels) != len(args.result_dirs):
+        raise UserError(f"--labels: {len(args.labels)} labels for {len(args.result_dirs)} result folders")
+    results = [_load(d) for d in args.result_dirs]
+    written = compare(results, args.output, labels=args.labels)
+    print(f"wrote {len(written)} files into {args.output}")
+    return EXIT_OK
+
+
+def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="crutchgait", description="Predictive simulation of crutch gait.")
     sub = parser.add_subparsers(dest="command", required=True)
-    info = sub.add_parser("info", help="versions and models")
+
+    info = sub.add_parser("info", help="versions, linear solvers, subjects and MTG sets")
     info.set_defaults(run=_info)
+
     demo = sub.add_parser("demo", help="the model demo: build, check, export and draw the default subject")
     demo.add_argument("-o", "--output", default="results/demo", help="output folder (default: results/demo)")
     demo.add_argument("--subject", default="female_160cm_60kg", help="reference subject")
     demo.set_defaults(run=_demo)
-    args = parser.parse_args(argv)
-    return args.run(args)
+
+    check = sub.add_parser("check", help="validate a configuration file without solving")
+    check.add_argument("config", help="TOML configuration file")
+    check.set_defaults(run=_check)
+
+    plot = sub.add_parser("plot", help="all figures of a result folder (PNG and PDF)")
+    plot.add_argument("result_dir")
+    plot.add_argument("-o", "--output", help="output folder (default: RESULT_DIR/plots)")
+    plot.add_argument("--format", nargs="+", default=["png", "pdf"], choices=["png", "pdf", "svg"])
+    plot.set_defaults(run=_plot)
+
+    anim = sub.add_parser("animate", help="stick-figure animation (GIF, MP4 if ffmpeg) and a frame strip")
+    anim.add_argument("result_dir")
+    anim.add_argument("-o", "--output", help="output folder (default: RESULT_DIR)")
+    anim.add_argument("--fps", type=int, default=20)
+    anim.add_argument("--frames", type=int, help="number of frames (default: every sample)")
+    anim.add_argument("--no-mp4", action="store_true", help="GIF only")
+    anim.set_defaults(run=_animate)
+
+    comp = sub.add_parser("compare", help="overlay several results on the same axes")
+    comp.add_argument("result_dirs", nargs="+", metavar="DIR")
+    comp.add_argument(
+        "-o", "--output", default="results/compare", help="output folder (default: results/compare)"
+    )
+    comp.add_argument("--labels", nargs="+", help="legend label per result (default: folder names)")
+    comp.set_defaults(run=_compare)
+    return parser
+
+
+def main(argv=None) -> int:
+    args = build_parser().parse_args(argv)  # argparse itself exits with 2 on bad arguments
+    from . import ModelError, _core
+    from .config import ConfigError
+    from .results import ResultError
+
+    try:
+        return args.run(args)
+    except (
+        UserError,
+        ConfigError,
+        ResultError,
+        ModelError,
+        _core.ModelFileError,
+        FileNotFoundError,
+        NotADirectoryError,
+    ) as e:
+        print(f"crutchgait {args.command}: error: {e}", file=sys.stderr)
+        return EXIT_USER_ERROR
 
 
 if __name__ == "__main__":

@@ -92,6 +92,7 @@ void bindIo(py::module_& m) {
   });
   m.def("unique_result_folder", &io::uniqueResultFolder, py::arg("requested"), py::arg("overwrite") = false);
   m.attr("RESULT_FORMAT_VERSION") = io::kResultFormatVersion;
+  m.attr("MODELS_DIR") = CRUTCHGAIT_MODELS_DIR;  // the source tree's models/ (a fallback for info)
   m.def("available_linear_solvers", &availableLinearSolvers,
         "Linear solvers this Ipopt can use here (MUMPS always; HSL/Pardiso when their libraries load).");
   m.def(

@@ -1,0 +1,228 @@
+"""Reading a result folder (docs/results.md) with numpy alone: trajectories by name in SI units (radians),
+GRF per contact, and result.json as metadata."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+
+#: The newest result-folder layout this version reads (result.json "format_version").
+SUPPORTED_FORMAT_VERSION = 1
+
+_UNIT_TO_SI = {"deg": np.pi / 180.0}
+
+
+class ResultError(ValueError):
+    """A folder that is not a readable crutchgait result (missing files, unknown format version)."""
+
+
+def read_storage(path: str | Path) -> tuple[dict[str, str], list[str], np.ndarray]:
+    """An OpenSim version-1 .sto/.mot file: (header key=value pairs incl. 'name', column names, rows)."""
+    path = Path(path)
+    with path.open() as f:
+        header = {"name": f.readline().strip()}
+        for line in f:
+            line = line.strip()
+            if line == "endheader":
+                break
+            key, sep, value = line.partition("=")
+            if sep:
+                header[key] = value
+        else:
+            raise ResultError(f"{path}: no 'endheader' line: not an OpenSim storage file")
+        columns = f.readline().rstrip("\n").split("\t")
+        data = np.loadtxt(f, delimiter="\t", ndmin=2)
+    if data.size == 0:
+        data = np.zeros((0, len(columns)))
+    if data.shape[1] != len(columns):
+        raise ResultError(f"{path}: {data.shape[1]} values per row but {len(columns)} column names")
+    return header, columns, data
+
+
+def _strip(name: str, suffix: str) -> str | None:
+    return name[: -len(suffix)] if name.endswith(suffix) else None
+
+
+class Result:
+    """A crutch-gait result folder. Arrays are sampled at `time` [s]; angles in rad, lengths in m, forces in
+    N, moments in N m; `grf[contact]` holds 'force', 'point' (centre of pressure / tip) and 'torque' as
+    (N, 3) world arrays (x forward, y up, z right)."""
+
+    def __init__(self, folder: str | Path):
+        self.path = Path(folder)
+        meta_file = self.path / "result.json"
+        if not self.path.is_dir():
+            raise ResultError(f"{self.path}: no such result folder")
+        if not meta_file.is_file():
+            raise ResultError(f"{self.path}: not a crutchgait result folder (no result.json)")
+        try:
+            self.metadata: dict = json.loads(meta_file.read_text())
+        except json.JSONDecodeError as e:
+            raise ResultError(f"{meta_file}: not valid JSON ({e})") from None
+        version = self.metadata.get("format_version")
+        if not isinstance(version, int):
+            raise ResultError(f"{meta_file}: no integer 'format_version': not a crutchgait result")
+        if version > SUPPORTED_FORMAT_VERSION:
+            raise ResultError(
+                f"{meta_file}: format_version {version} comes from a newer crutchgait; this version reads "
+                f"format_version <= {SUPPORTED_FORMAT_VERSION}: upgrade crutchgait to load it"
+            )
+        self.format_version = version
+        self.time, self.coordinates = self._table("coordinates.mot")
+        self.speeds = self._table("speeds.sto", required=False)[1]
+        self.accelerations = self._table("accelerations.sto", required=False)[1]
+        torques = self._table("torques.sto")[1]
+        self.torques_id = self._suffixed(torques, "_id")
+        self.torques_actuator = self._suffixed(torques, "_actuator")
+        self.residuals = self._suffixed(torques, "_residual")
+        self.activations = self._table("activations.sto", required=False)[1]
+        self.mtg_components = self._table("mtg_components.sto", required=False)[1]
+        self.contacts: list[dict] = list(self.metadata.get("contacts", []))
+        self.grf = self._grf()
+        config_file = self.path / "config.toml"
+        self.config_text = config_file.read_text() if config_file.is_file() else ""
+
+    # --- reading -----------------------------------------------------------------------------------------
+    def _table(self, file: str, required: bool = True) -> tuple[np.ndarray, dict[str, np.ndarray]]:
+        path = self.path / file
+        if not path.is_file():
+            if required:
+                raise ResultError(f"{self.path}: missing {file}")
+            return np.zeros(0), {}
+        _, columns, data = read_storage(path)
+        units = self.metadata.get("tables", {}).get(file, {}).get("units", [""] * len(columns))
+        if len(units) != len(columns):
+            raise ResultError(f"{path}: {len(columns)} columns but result.json lists {len(units)} units")
+        values = {
+            name: data[:, i] * _UNIT_TO_SI.get(unit, 1.0)
+            for i, (name, unit) in enumerate(zip(columns, units, strict=True))
+            if i > 0
+        }
+        return data[:, 0], values
+
+    @staticmethod
+    def _suffixed(table: dict[str, np.ndarray], suffix: str) -> dict[str, np.ndarray]:
+        out = {}
+        for name, values in table.items():
+            base = _strip(name, suffix)
+            if base is not None:
+                out[base] = values
+        return out
+
+    def _grf(self) -> dict[str, dict[str, np.ndarray]]:
+        time, columns = self._table("grf.mot")
+        if len(time) != len(self.time) or not np.array_equal(time, self.time):
+            raise ResultError(f"{self.path}: grf.mot and coordinates.mot have different time columns")
+        names = [c["name"] for c in self.contacts] or sorted(
+            {n[: -len("_force_vx")] for n in columns if n.endswith("_force_vx")}
+        )
+        out = {}
+        for name in names:
+            try:
+                out[name] = {
+                    "force": np.column_stack([columns[f"{name}_force_v{a}"] for a in "xyz"]),
+                    "point": np.column_stack([columns[f"{name}_force_p{a}"] for a in "xyz"]),
+                    "torque": np.column_stack([columns[f"{name}_torque_{a}"] for a in "xyz"]),
+                }
+            except KeyError as e:
+                raise ResultError(f"{self.path}/grf.mot: contact '{name}' lacks column {e}") from None
+        return out
+
+    # --- metadata ----------------------------------------------------------------------------------------
+    @property
+    def success(self) -> bool:
+        return bool(self.metadata["success"])
+
+    @property
+    def status(self) -> str:
+        return str(self.metadata["status"])
+
+    @property
+    def iterations(self) -> int:
+        return int(self.metadata["iterations"])
+
+    @property
+    def objective(self) -> float:
+        return float(self.metadata["objective"])
+
+    @property
+    def objective_terms(self) -> dict[str, float]:
+        return dict(self.metadata.get("objective_terms", {}))
+
+    @property
+    def body_weight_n(self) -> float:
+        return float(self.metadata["body_weight_n"])
+
+    @property
+    def system_weight_n(self) -> float:
+        return float(self.metadata["system_weight_n"])
+
+    @property
+    def duration(self) -> float:
+        return float(self.time[-1] - self.time[0]) if len(self.time) else 0.0
+
+    @property
+    def gait_cycle_percent(self) -> np.ndarray:
+        """Time as percent of the cycle, 0 at the first sample and 100 at the last."""
+        if self.duration <= 0:
+            return np.zeros_like(self.time)
+        return 100.0 * (self.time - self.time[0]) / self.duration
+
+    @property
+    def cop(self) -> dict[str, np.ndarray]:
+        """Centre of pressure (feet) or tip contact point (crutches) per contact, (N, 3) [m]."""
+        return {name: g["point"] for name, g in self.grf.items()}
+
+    @property
+    def history(self) -> dict[str, np.ndarray]:
+        """The iteration history as arrays by key (iteration, objective, inf_pr, inf_du, mu, ...)."""
+        rows = self.metadata.get("history", [])
+        if not rows:
+            return {}
+        return {
+            key: np.array([np.nan if r[key] is None else r[key] for r in rows], dtype=float)
+            for key in rows[0]
+        }
+
+    def contact_label(self, name: str) -> str:
+        """'right foot (injured)', 'left crutch', ... for legends."""
+        for c in self.contacts:
+            if c["name"] == name:
+                role = f" ({c['role']})" if c.get("kind") == "foot" and c.get("role") else ""
+                return f"{c['side']} {c['kind']}{role}"
+        return name
+
+    def contact_info(self, name: str) -> dict:
+        for c in self.contacts:
+            if c["name"] == name:
+                return c
+        return {"name": name, "kind": "crutch" if "crutch" in name else "foot", "side": "", "role": ""}
+
+    def model(self):
+        """The simulated model (from model.toml)."""
+        from .models import load_model
+
+        return load_model(self.path / "model.toml")
+
+    def config(self):
+        """The configuration as run (a validated Config; re-runs the same simulation)."""
+        from .config import load_config
+
+        return load_config(self.path / "config.toml")
+
+    def configuration_matrix(self, coordinate_names) -> np.ndarray:
+        """Coordinates as an (N, nq) array in the given order (e.g. model.coordinate_names)."""
+        return np.column_stack([self.coordinates[n] for n in coordinate_names])
+
+    def __repr__(self) -> str:
+        return (
+            f"<crutchgait.Result {self.path}: {self.status}, {self.iterations} iterations, "
+            f"objective {self.objective:.6g}, {len(self.time)} samples>"
+        )
+
+
+def load_result(folder: str | Path) -> Result:
+    """Read a result folder written by crutchgait (C++ or Python)."""
+    return Result(folder)

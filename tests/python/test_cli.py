@@ -1,0 +1,69 @@
+"""The command line: exit codes 0 / 2 and messages without tracebacks."""
+
+import subprocess
+import sys
+
+import pytest
+from crutchgait import _core
+
+
+def run(*args, cwd=None):
+    return subprocess.run(
+        [sys.executable, "-m", "crutchgait", *map(str, args)], capture_output=True, text=True, cwd=cwd
+    )
+
+
+@pytest.fixture(scope="module")
+def result_dir(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("cli_result")
+    _core._write_synthetic_result(str(folder), nodes=11)
+    return folder
+
+
+def test_info():
+    p = run("info")
+    assert p.returncode == 0, p.stderr
+    assert "linear solvers: mumps" in p.stdout
+    assert "female_160cm_60kg" in p.stdout
+    assert "MTG sets:" in p.stdout and "anderson2007" in p.stdout
+
+
+def test_check_ok_and_errors(tmp_path):
+    good = tmp_path / "good.toml"
+    good.write_text('[gait]\npattern = "three-point"\n')
+    p = run("check", good)
+    assert p.returncode == 0 and p.stdout.startswith("OK: ") and "three-point" in p.stdout
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[gait]\nstride = -1.0\n")
+    p = run("check", bad)
+    assert p.returncode == 2
+    assert "gait.stride" in p.stderr and "Traceback" not in p.stderr
+    p = run("check", tmp_path / "missing.toml")
+    assert p.returncode == 2 and "missing.toml" in p.stderr and "Traceback" not in p.stderr
+
+
+def test_bad_arguments_exit_2():
+    assert run("nonsense").returncode == 2
+    assert run("plot").returncode == 2
+
+
+def test_plot_animate_compare(result_dir, tmp_path):
+    p = run("plot", result_dir, "-o", tmp_path / "plots", "--format", "png")
+    assert p.returncode == 0, p.stderr
+    assert (tmp_path / "plots" / "grf.png").stat().st_size > 0
+    p = run("animate", result_dir, "-o", tmp_path / "anim", "--frames", "4", "--no-mp4")
+    assert p.returncode == 0, p.stderr
+    assert (tmp_path / "anim" / "animation.gif").is_file() and (tmp_path / "anim" / "frames.png").is_file()
+    p = run("compare", result_dir, result_dir, "-o", tmp_path / "cmp", "--labels", "a", "b")
+    assert p.returncode == 0, p.stderr
+    assert (tmp_path / "cmp" / "compare_grf.pdf").is_file()
+
+
+def test_missing_result_folder_is_a_user_error(tmp_path):
+    for command in ("plot", "animate"):
+        p = run(command, tmp_path / "nothing")
+        assert p.returncode == 2 and "no such result folder" in p.stderr and "Traceback" not in p.stderr
+    p = run("compare", tmp_path, "-o", tmp_path / "out")
+    assert p.returncode == 2 and "no result.json" in p.stderr
+    p = run("compare", tmp_path, tmp_path, "--labels", "one")
+    assert p.returncode == 2 and "--labels" in p.stderr
