@@ -11,7 +11,8 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
 
 apt_packages=(build-essential pkg-config python3-dev python3-venv git
-  libeigen3-dev coinor-libipopt-dev libsuitesparse-dev libtomlplusplus-dev doctest-dev nlohmann-json3-dev)
+  libeigen3-dev coinor-libipopt-dev libsuitesparse-dev libtomlplusplus-dev doctest-dev nlohmann-json3-dev
+  libopenblas0-pthread)
 missing=()
 for p in "${apt_packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

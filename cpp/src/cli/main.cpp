@@ -1,21 +1,113 @@
 // crutchgait-solve: the standalone command-line program (no Python needed at run time).
+//   crutchgait-solve CONFIG [-o DIR] [--overwrite]   solve and write the result folder
+//   crutchgait-solve --check CONFIG                  validate only
+//   crutchgait-solve --write-reference-models DIR    regenerate the shipped model files
+// Exit codes: 0 success, 2 user error (arguments, configuration), 3 the solver did not converge.
 #include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <string>
+#include <vector>
+
+#include "crutchgait/gait/solve.hpp"
+#include "crutchgait/io/config_file.hpp"
+#include "crutchgait/io/reference_models.hpp"
+#include "crutchgait/io/result_folder.hpp"
 
 namespace {
 
-void printUsage() {
-  std::cout << "usage: crutchgait-solve --version\n";
+constexpr int kUserError = 2;
+constexpr int kSolverFailure = 3;
+
+const char* kUsage =
+    "usage: crutchgait-solve CONFIG [-o DIR] [--overwrite]\n"
+    "       crutchgait-solve --check CONFIG\n"
+    "       crutchgait-solve --write-reference-models DIR\n"
+    "       crutchgait-solve --version\n";
+
+int userError(const std::string& message) {
+  std::cerr << "crutchgait-solve: " << message << "\n";
+  return kUserError;
+}
+
+std::string baseDir(const std::string& config_path) {
+  const std::filesystem::path parent = std::filesystem::path(config_path).parent_path();
+  return parent.empty() ? "." : parent.string();
+}
+
+void printSummary(const crutchgait::gait::GaitResult& r, const std::string& folder) {
+  std::cout << "\nstatus: " << r.ocp.status_text << " after " << r.ocp.iterations << " iterations, "
+            << r.ocp.nlp.timing.total << " s (NLP evaluation " << r.ocp.nlp.timing.nlp_evaluation << " s)\n";
+  std::cout << "objective " << r.ocp.objective << " =";
+  for (const auto& t : r.ocp.objective_terms) std::cout << " " << t.name << " " << t.value;
+  std::cout << "\npeak vertical force [body weights]:";
+  for (const auto& c : r.contacts) std::cout << " " << c.name << " " << c.force.col(1).maxCoeff() / r.body_weight_n;
+  std::cout << "\nresult: " << folder << "\n";
+}
+
+int solve(const std::string& config_path, std::string out, bool overwrite) {
+  const crutchgait::gait::GaitConfig config = crutchgait::io::readConfigFile(config_path);
+  if (out.empty()) out = config.output.folder;
+  const std::string folder = crutchgait::io::uniqueResultFolder(out, overwrite || config.output.overwrite);
+  crutchgait::gait::GaitSolveOptions options;
+  options.base_dir = baseDir(config_path);
+  options.progress = &std::cout;
+  const crutchgait::gait::GaitResult result = crutchgait::gait::solveGait(config, options);
+  crutchgait::io::writeResultFolder(result, folder);
+  printSummary(result, folder);
+  return result.success() ? 0 : kSolverFailure;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc >= 2 && std::strcmp(argv[1], "--version") == 0) {
-    std::cout << "crutchgait-solve " << CRUTCHGAIT_VERSION << "\n";
-    return 0;
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  try {
+    if (args.empty()) return userError(std::string("no configuration given\n") + kUsage);
+    if (args[0] == "--help" || args[0] == "-h") {
+      std::cout << kUsage;
+      return 0;
+    }
+    if (args[0] == "--version") {
+      std::cout << "crutchgait-solve " << CRUTCHGAIT_VERSION << "\n";
+      return 0;
+    }
+    if (args[0] == "--check") {
+      if (args.size() != 2) return userError(std::string("--check takes one CONFIG\n") + kUsage);
+      const auto config = crutchgait::io::readConfigFile(args[1]);
+      crutchgait::gait::buildGaitProblem(config, baseDir(args[1]));
+      std::cout << "OK: " << args[1] << " (" << config.gait.pattern << ", " << config.actuation.type << ", "
+                << config.model.dimension << ")\n";
+      return 0;
+    }
+    if (args[0] == "--write-reference-models") {
+      if (args.size() != 2) return userError(std::string("--write-reference-models takes one DIR\n") + kUsage);
+      crutchgait::io::writeReferenceModels(args[1]);
+      return 0;
+    }
+    std::string config, out;
+    bool overwrite = false;
+    for (size_t i = 0; i < args.size(); ++i) {
+      if (args[i] == "-o" || args[i] == "--output") {
+        if (i + 1 >= args.size()) return userError("-o needs a DIR");
+        out = args[++i];
+      } else if (args[i] == "--overwrite") {
+        overwrite = true;
+      } else if (!args[i].empty() && args[i][0] == '-') {
+        return userError("unknown option '" + args[i] + "'\n" + kUsage);
+      } else if (config.empty()) {
+        config = args[i];
+      } else {
+        return userError("more than one CONFIG given ('" + config + "', '" + args[i] + "')");
+      }
+    }
+    return solve(config, out, overwrite);
+  } catch (const crutchgait::io::ConfigError& e) {
+    return userError(e.what());
+  } catch (const std::invalid_argument& e) {
+    return userError(e.what());
+  } catch (const std::exception& e) {
+    std::cerr << "crutchgait-solve: error: " << e.what() << "\n";
+    return 1;
   }
-  printUsage();
-  return argc >= 2 && std::strcmp(argv[1], "--help") == 0 ? 0 : 2;
 }

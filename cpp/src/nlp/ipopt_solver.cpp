@@ -1,5 +1,7 @@
 #include "crutchgait/nlp/ipopt_solver.hpp"
 
+#include <IpoptConfig.h>
+
 #include <dlfcn.h>
 
 #include <IpIpoptApplication.hpp>
@@ -284,6 +286,8 @@ std::string loadError(const char* name) {
 }
 
 }  // namespace
+
+std::string ipoptVersion() { return IPOPT_VERSION; }
 
 std::string statusName(SolveStatus status) {
   switch (status) {

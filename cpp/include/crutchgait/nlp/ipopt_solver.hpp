@@ -119,4 +119,7 @@ void checkLinearSolverAvailable(const std::string& linear_solver);
 
 NlpSolution solveNlp(transcription::SparseNlp& nlp, const SolverOptions& options = {});
 
+/// The version of the Ipopt library this build uses (e.g. "3.11.9").
+std::string ipoptVersion();
+
 }  // namespace crutchgait::nlp

@@ -1,0 +1,37 @@
+// Initial guesses of the crutch-gait problem: the built-in parametric crutch-gait guess (kinematics
+// consistent with the contact schedule by inverse kinematics, plus a static split of the weight between the
+// feet and crutches), a previous solution, or a motion file.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "crutchgait/ocp/guess.hpp"
+
+namespace crutchgait::gait {
+
+struct GaitProblem;
+
+/// A motion over one cycle: coordinates (radians, metres) at normalized times s in [0, 1], and the vertical
+/// force of every contact (in contact order).
+struct CycleMotion {
+  Eigen::VectorXd s;     ///< strictly increasing from 0 to 1
+  Eigen::MatrixXd q;     ///< samples x nq
+  Eigen::MatrixXd grf;   ///< samples x contacts, vertical force [N]
+};
+
+/// Kinematics that follow the schedule: stance contacts stay put on the ground, swing contacts clear it.
+CycleMotion parametricMotion(const GaitProblem& problem);
+
+/// Static split of the system weight between the contacts in stance at s.
+Eigen::VectorXd staticWeightSplit(const GaitProblem& problem, double s);
+
+/// A complete guess (states and controls by name) from a motion: speeds and accelerations by periodic
+/// differences, torques by inverse dynamics under the static weight split, MTG activations from those torques.
+ocp::Guess guessFromMotion(const GaitProblem& problem, const CycleMotion& motion);
+
+/// The guess the configuration asks for (guess.type: parametric, solution, motion).
+ocp::Guess initialGuess(const GaitProblem& problem, const std::string& base_dir);
+
+}  // namespace crutchgait::gait

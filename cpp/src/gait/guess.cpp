@@ -1,0 +1,234 @@
+#include "crutchgait/gait/guess.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "crutchgait/biomech/human_model.hpp"
+#include "crutchgait/gait/inverse_kinematics.hpp"
+#include "crutchgait/gait/problem.hpp"
+#include "crutchgait/multibody.hpp"
+
+namespace crutchgait::gait {
+
+namespace {
+
+constexpr int kSamples = 120;
+constexpr double kFootPenetration = 0.008;    // m: enough for the foot spheres to carry their share
+constexpr double kCrutchPenetration = 0.025;  // m: the soft axial crutch law needs a few centimetres
+constexpr double kFootLift = 0.06, kCrutchLift = 0.08;
+
+/// Position along the walking direction of a contact group with one swing window [a, b]: it stays where it
+/// landed during stance, so the pelvis passes over it mid-stance, and moves smoothly in swing.
+/// Returns (x, lift fraction in [0, 1]).
+std::pair<double, double> groupTravel(const Window& swing, double s, double stride, double lead) {
+  const double a = swing.start, b = swing.end;
+  const double landing = stride * (0.5 * (b + a + 1.0)) + lead;  // stance from b to a + 1, mid-stance under the pelvis
+  if (s >= b) return {landing, 0.0};
+  if (s <= a) return {landing - stride, 0.0};
+  const double u = (s - a) / (b - a);
+  const double blend = u - std::sin(2.0 * M_PI * u) / (2.0 * M_PI);
+  return {landing - stride + stride * blend, std::sin(M_PI * u)};
+}
+
+struct Limb {
+  std::vector<int> free;
+  std::vector<std::pair<int, Eigen::Vector3d>> points;  ///< point, offset of its target from the limb's anchor
+};
+
+int coordinate(const multibody::Model& m, const std::string& name) {
+  return m.hasCoordinate(name) ? m.coordinateIndex(name) : -1;
+}
+
+void addIfPresent(std::vector<int>& list, int index) {
+  if (index >= 0) list.push_back(index);
+}
+
+}  // namespace
+
+Eigen::VectorXd staticWeightSplit(const GaitProblem& g, double s) {
+  const int nc = static_cast<int>(g.contacts.contacts.size());
+  Eigen::VectorXd split = Eigen::VectorXd::Zero(nc);
+  const bool healthy = !g.schedule.inSwing(ContactGroup::HealthyFoot, s);
+  const bool injured = g.schedule.injured_foot_bears_weight && !g.schedule.inSwing(ContactGroup::InjuredFoot, s);
+  const bool crutches = !g.schedule.inSwing(ContactGroup::Crutches, s);
+  const double w = g.system_weight;
+  double injured_share = 0.0;
+  if (injured) {
+    const auto& wb = g.config.weight_bearing;
+    injured_share = wb.mode == "bounded" ? 0.5 * (wb.injured_foot_min + wb.injured_foot_max) : 0.3;
+    injured_share *= g.body_weight / w;
+    if (!healthy && !crutches) injured_share = 1.0;
+  }
+  const double groups_left = (healthy ? 1.0 : 0.0) + (crutches ? 1.0 : 0.0);
+  const double rest = groups_left > 0 ? (1.0 - injured_share) / groups_left : 0.0;
+  for (int c = 0; c < nc; ++c) {
+    const Contact& contact = g.contacts.contacts[c];
+    if (contact.kind == "crutch") split[c] = crutches ? 0.5 * rest * w : 0.0;
+    else if (contact.role == "healthy") split[c] = healthy ? rest * w : 0.0;
+    else split[c] = injured_share * w;
+  }
+  return split;
+}
+
+CycleMotion parametricMotion(const GaitProblem& g) {
+  const multibody::Model& m = *g.model;
+  const PointInverseKinematics ik(m);
+  const double stride = g.config.gait.stride;
+  const bool planar = !m.hasCoordinate("pelvis_tz");
+  const std::string inj = g.config.gait.injured_side == "right" ? "_r" : "_l";
+
+  Eigen::VectorXd reference = m.defaultConfiguration();
+  const double standing = reference[m.coordinateIndex("pelvis_ty")];
+  reference[m.coordinateIndex("pelvis_ty")] = 0.95 * standing;
+  auto set = [&](const std::string& name, double value) {
+    if (m.hasCoordinate(name)) reference[m.coordinateIndex(name)] = value;
+  };
+  set("lumbar_extension", -0.15);  // crutch users lean forward
+  for (const char* s : {"_r", "_l"}) {
+    set(std::string("knee_angle") + s, -0.3);
+    set(std::string("arm_flex") + s, 0.2);
+    set(std::string("elbow_flex") + s, 0.35);
+    set(std::string("arm_add") + s, -0.25);
+  }
+  const bool injured_in_air = !g.schedule.injured_foot_bears_weight;
+  if (injured_in_air) {  // held forward and flexed, inside its swing-through ranges
+    set("hip_flexion" + inj, 0.35);
+    set("knee_angle" + inj, -1.0);
+    set("ankle_angle" + inj, 0.0);
+  }
+
+  CycleMotion motion;
+  motion.s = Eigen::VectorXd::LinSpaced(kSamples + 1, 0.0, 1.0);
+  motion.q.resize(kSamples + 1, m.nq());
+  motion.grf.resize(kSamples + 1, static_cast<int>(g.contacts.contacts.size()));
+  Eigen::VectorXd q = reference;
+  const int tx = m.coordinateIndex("pelvis_tx");
+  for (int k = 0; k <= kSamples; ++k) {
+    const double s = motion.s[k];
+    q[tx] = stride * s;
+    std::vector<int> free;
+    std::vector<PointTarget> targets;
+    for (const Contact& c : g.contacts.contacts) {
+      if (c.role == "injured" && injured_in_air) continue;
+      const Window& swing = g.schedule.swing(c.group).front();
+      const bool crutch = c.kind == "crutch";
+      const std::string s_ = c.side == "right" ? "_r" : "_l";
+      const auto [x, lift] = groupTravel(swing, s, stride, 0.0);
+      const double height_offset = lift * (crutch ? kCrutchLift : kFootLift) - (crutch ? kCrutchPenetration : kFootPenetration);
+      const int anchor = crutch ? -1 : m.pointIndex("ankle_centre" + s_);
+      for (const ContactSphere& sphere : c.spheres) {
+        // Feet: every sphere at its place under a flat foot whose ankle is at x; crutches: the tip at x.
+        const double dx = crutch ? 0.0 : m.points()[sphere.point].location.x() - m.points()[anchor].location.x();
+        PointTarget t{sphere.point, Eigen::Vector3d(x + dx, sphere.radius + height_offset, 0.0), {1, 1, 0}};
+        if (!planar && crutch) t.target.z() = c.side == "right" ? 0.3 : -0.3, t.weight.z() = 1.0;
+        targets.push_back(t);
+      }
+      if (crutch) {
+        addIfPresent(free, coordinate(m, "arm_flex" + s_));
+        addIfPresent(free, coordinate(m, "elbow_flex" + s_));
+        if (!planar) addIfPresent(free, coordinate(m, "arm_add" + s_));
+      } else {
+        for (const char* j : {"hip_flexion", "knee_angle", "ankle_angle"}) addIfPresent(free, coordinate(m, j + s_));
+      }
+    }
+    ik.solve(q, free, targets, reference, 1e-4, 80);
+    motion.q.row(k) = q.transpose();
+    motion.grf.row(k) = staticWeightSplit(g, s).transpose();
+  }
+  return motion;
+}
+
+namespace {
+
+/// Periodic central differences of samples over a cycle [0, 1] (the last sample repeats the first, but for
+/// the forward translation, which advances by `advance`).
+Eigen::MatrixXd cyclicDerivative(const Eigen::MatrixXd& v, double duration, const Eigen::RowVectorXd& advance) {
+  const int n = static_cast<int>(v.rows()) - 1;  // distinct samples
+  const double h = duration / n;
+  Eigen::MatrixXd d(n + 1, v.cols());
+  for (int k = 0; k < n; ++k) {
+    const Eigen::RowVectorXd next = k + 1 <= n ? Eigen::RowVectorXd(v.row(k + 1)) : Eigen::RowVectorXd(v.row(1) + advance);
+    const Eigen::RowVectorXd prev = k > 0 ? Eigen::RowVectorXd(v.row(k - 1)) : Eigen::RowVectorXd(v.row(n - 1) - advance);
+    d.row(k) = (next - prev) / (2.0 * h);
+  }
+  d.row(n) = d.row(0);
+  return d;
+}
+
+}  // namespace
+
+ocp::Guess guessFromMotion(const GaitProblem& g, const CycleMotion& motion) {
+  const multibody::Model& m = *g.model;
+  const VariableLayout& l = g.layout;
+  const int n = static_cast<int>(motion.s.size());
+  Eigen::RowVectorXd advance = Eigen::RowVectorXd::Zero(m.nq());
+  advance[m.coordinateIndex("pelvis_tx")] = g.config.gait.stride;
+  const Eigen::MatrixXd qd = cyclicDerivative(motion.q, g.duration, advance);
+  const Eigen::MatrixXd qdd = cyclicDerivative(qd, g.duration, Eigen::RowVectorXd::Zero(m.nq()));
+  const Eigen::MatrixXd jerk = cyclicDerivative(qdd, g.duration, Eigen::RowVectorXd::Zero(m.nq()));
+  const Eigen::MatrixXd grf_rate = cyclicDerivative(motion.grf, g.duration, Eigen::RowVectorXd::Zero(motion.grf.cols()));
+
+  // Torques by inverse dynamics with the static split applied vertically under each stance contact.
+  const int na = static_cast<int>(g.actuated.size());
+  Eigen::MatrixXd tau(n, na);
+  multibody::Data<double> data(m);
+  for (int k = 0; k < n; ++k) {
+    std::vector<multibody::ExternalForce<double>> external;
+    for (size_t c = 0; c < g.contacts.contacts.size(); ++c) {
+      const Contact& contact = g.contacts.contacts[c];
+      const double share = motion.grf(k, static_cast<int>(c)) / static_cast<double>(contact.spheres.size());
+      for (const ContactSphere& sphere : contact.spheres)
+        external.push_back({sphere.body, sphere.location, Eigen::Vector3d(0.0, share, 0.0), Eigen::Vector3d::Zero()});
+    }
+    const Eigen::VectorXd t = multibody::inverseDynamics<double>(m, data, motion.q.row(k).transpose(),
+                                                                 qd.row(k).transpose(), qdd.row(k).transpose(), external);
+    for (int a = 0; a < na; ++a) tau(k, a) = std::clamp(t[g.actuated[a]], -g.config.actuation.max_torque, g.config.actuation.max_torque);
+  }
+  const Eigen::MatrixXd tau_rate = cyclicDerivative(tau, g.duration, Eigen::RowVectorXd::Zero(na));
+
+  ocp::PhaseGuess p;
+  for (int k = 0; k < n; ++k) p.time.push_back(motion.s[k] * g.duration);
+  auto column = [&](const std::string& name, const Eigen::MatrixXd& values, int j) {
+    p.columns[name] = std::vector<double>(n);
+    for (int k = 0; k < n; ++k) p.columns[name][k] = values(k, j);
+  };
+  const auto& coords = m.coordinates();
+  for (int i = 0; i < m.nq(); ++i) {
+    column(coords[i].name, motion.q, i);
+    column(coords[i].name + "_speed", qd, i);
+    column(coords[i].name + "_accel", qdd, i);
+    if (l.jerk >= 0) column(coords[i].name + "_jerk", jerk, i);
+  }
+  for (int a = 0; a < na; ++a) {
+    const std::string& name = coords[g.actuated[a]].name;
+    if (l.tau_state >= 0 || l.tau_control >= 0) column(name + "_torque", tau, a);
+    if (l.tau_rate >= 0) column(name + "_torque_rate", tau_rate, a);
+    if (l.activation_positive >= 0) {
+      std::vector<double> pos(n), neg(n);
+      for (int k = 0; k < n; ++k) {
+        const double theta = motion.q(k, g.actuated[a]), omega = qd(k, g.actuated[a]);
+        const double up = biomech::mtgTorque<double>(g.mtg[a], 1.0, 0.0, theta, omega).active_positive;
+        const double down = -biomech::mtgTorque<double>(g.mtg[a], 0.0, 1.0, theta, omega).active_negative;
+        pos[k] = std::clamp(std::max(tau(k, a), 0.0) / std::max(up, 1e-6), 0.02, 1.0);
+        neg[k] = std::clamp(std::max(-tau(k, a), 0.0) / std::max(down, 1e-6), 0.02, 1.0);
+      }
+      p.columns[name + "_activation_pos"] = pos;
+      p.columns[name + "_activation_neg"] = neg;
+    }
+  }
+  for (size_t c = 0; c < g.contacts.contacts.size(); ++c) {
+    column(g.contacts.contacts[c].name + "_fy", motion.grf, static_cast<int>(c));
+    column(g.contacts.contacts[c].name + "_fy_rate", grf_rate, static_cast<int>(c));
+  }
+  ocp::Guess guess;
+  guess.phases.push_back(p);
+  return guess;
+}
+
+ocp::Guess initialGuess(const GaitProblem& g, const std::string& /*base_dir*/) {
+  if (g.config.guess.type == "parametric") return guessFromMotion(g, parametricMotion(g));
+  throw std::invalid_argument("guess.type: '" + g.config.guess.type +
+                              "' guesses are read by the solve layer (gait/solve.hpp), not here");
+}
+
+}  // namespace crutchgait::gait
