@@ -41,7 +41,8 @@ void printSummary(const crutchgait::gait::GaitResult& r, const std::string& fold
   std::cout << "objective " << r.ocp.objective << " =";
   for (const auto& t : r.ocp.objective_terms) std::cout << " " << t.name << " " << t.value;
   std::cout << "\npeak vertical force [body weights]:";
-  for (const auto& c : r.contacts) std::cout << " " << c.name << " " << c.force.col(1).maxCoeff() / r.body_weight_n;
+  for (const auto& c : r.contacts)
+    std::cout << " " << c.name << " " << c.force.col(1).maxCoeff() / r.body_weight_n;
   std::cout << "\nresult: " << folder << "\n";
 }
 
@@ -81,7 +82,8 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (args[0] == "--write-reference-models") {
-      if (args.size() != 2) return userError(std::string("--write-reference-models takes one DIR\n") + kUsage);
+      if (args.size() != 2)
+        return userError(std::string("--write-reference-models takes one DIR\n") + kUsage);
       crutchgait::io::writeReferenceModels(args[1]);
       return 0;
     }

@@ -46,20 +46,30 @@ ContactSet contactSetFor(const multibody::Model& model, const std::string& injur
   for (const char* suffix : {"r", "l"}) {
     const std::string s = suffix;
     const std::string side = s == "r" ? "right" : "left";
-    Contact foot{"foot_" + s, "foot", side, side == injured_side ? "injured" : "healthy",
+    Contact foot{"foot_" + s,
+                 "foot",
+                 side,
+                 side == injured_side ? "injured" : "healthy",
                  side == injured_side ? ContactGroup::InjuredFoot : ContactGroup::HealthyFoot,
-                 spheresOn(model, {"calcn_" + s, "toes_" + s}), -1};
+                 spheresOn(model, {"calcn_" + s, "toes_" + s}),
+                 -1};
     if (foot.spheres.empty())
-      throw std::invalid_argument("model '" + model.name() + "': no contact spheres (points with a radius) on calcn_" +
-                                  s + " or toes_" + s);
+      throw std::invalid_argument("model '" + model.name() +
+                                  "': no contact spheres (points with a radius) on calcn_" + s + " or toes_" +
+                                  s);
     set.contacts.push_back(foot);
   }
   for (const char* suffix : {"r", "l"}) {
     const std::string s = suffix;
     const int tip = model.pointIndex("crutch_tip_" + s);
     const multibody::PointSpec& p = model.points()[tip];
-    Contact crutch{"crutch_" + s, "crutch", s == "r" ? "right" : "left", "crutch", ContactGroup::Crutches,
-                   {{tip, model.bodyIndex(p.body), p.location, p.radius}}, model.pointIndex("crutch_axis_" + s)};
+    Contact crutch{"crutch_" + s,
+                   "crutch",
+                   s == "r" ? "right" : "left",
+                   "crutch",
+                   ContactGroup::Crutches,
+                   {{tip, model.bodyIndex(p.body), p.location, p.radius}},
+                   model.pointIndex("crutch_axis_" + s)};
     set.contacts.push_back(crutch);
   }
   return set;

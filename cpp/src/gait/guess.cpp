@@ -1,11 +1,13 @@
 #include "crutchgait/gait/guess.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <stdexcept>
 
 #include "crutchgait/biomech/human_model.hpp"
 #include "crutchgait/gait/inverse_kinematics.hpp"
 #include "crutchgait/gait/problem.hpp"
+#include "crutchgait/io/storage_file.hpp"
 #include "crutchgait/multibody.hpp"
 
 namespace crutchgait::gait {
@@ -22,7 +24,8 @@ constexpr double kFootLift = 0.06, kCrutchLift = 0.08;
 /// Returns (x, lift fraction in [0, 1]).
 std::pair<double, double> groupTravel(const Window& swing, double s, double stride, double lead) {
   const double a = swing.start, b = swing.end;
-  const double landing = stride * (0.5 * (b + a + 1.0)) + lead;  // stance from b to a + 1, mid-stance under the pelvis
+  const double landing =
+      stride * (0.5 * (b + a + 1.0)) + lead;  // stance from b to a + 1, mid-stance under the pelvis
   if (s >= b) return {landing, 0.0};
   if (s <= a) return {landing - stride, 0.0};
   const double u = (s - a) / (b - a);
@@ -32,7 +35,8 @@ std::pair<double, double> groupTravel(const Window& swing, double s, double stri
 
 struct Limb {
   std::vector<int> free;
-  std::vector<std::pair<int, Eigen::Vector3d>> points;  ///< point, offset of its target from the limb's anchor
+  std::vector<std::pair<int, Eigen::Vector3d>>
+      points;  ///< point, offset of its target from the limb's anchor
 };
 
 int coordinate(const multibody::Model& m, const std::string& name) {
@@ -49,7 +53,8 @@ Eigen::VectorXd staticWeightSplit(const GaitProblem& g, double s) {
   const int nc = static_cast<int>(g.contacts.contacts.size());
   Eigen::VectorXd split = Eigen::VectorXd::Zero(nc);
   const bool healthy = !g.schedule.inSwing(ContactGroup::HealthyFoot, s);
-  const bool injured = g.schedule.injured_foot_bears_weight && !g.schedule.inSwing(ContactGroup::InjuredFoot, s);
+  const bool injured =
+      g.schedule.injured_foot_bears_weight && !g.schedule.inSwing(ContactGroup::InjuredFoot, s);
   const bool crutches = !g.schedule.inSwing(ContactGroup::Crutches, s);
   const double w = g.system_weight;
   double injured_share = 0.0;
@@ -63,9 +68,12 @@ Eigen::VectorXd staticWeightSplit(const GaitProblem& g, double s) {
   const double rest = groups_left > 0 ? (1.0 - injured_share) / groups_left : 0.0;
   for (int c = 0; c < nc; ++c) {
     const Contact& contact = g.contacts.contacts[c];
-    if (contact.kind == "crutch") split[c] = crutches ? 0.5 * rest * w : 0.0;
-    else if (contact.role == "healthy") split[c] = healthy ? rest * w : 0.0;
-    else split[c] = injured_share * w;
+    if (contact.kind == "crutch")
+      split[c] = crutches ? 0.5 * rest * w : 0.0;
+    else if (contact.role == "healthy")
+      split[c] = healthy ? rest * w : 0.0;
+    else
+      split[c] = injured_share * w;
   }
   return split;
 }
@@ -114,11 +122,13 @@ CycleMotion parametricMotion(const GaitProblem& g) {
       const bool crutch = c.kind == "crutch";
       const std::string s_ = c.side == "right" ? "_r" : "_l";
       const auto [x, lift] = groupTravel(swing, s, stride, 0.0);
-      const double height_offset = lift * (crutch ? kCrutchLift : kFootLift) - (crutch ? kCrutchPenetration : kFootPenetration);
+      const double height_offset =
+          lift * (crutch ? kCrutchLift : kFootLift) - (crutch ? kCrutchPenetration : kFootPenetration);
       const int anchor = crutch ? -1 : m.pointIndex("ankle_centre" + s_);
       for (const ContactSphere& sphere : c.spheres) {
         // Feet: every sphere at its place under a flat foot whose ankle is at x; crutches: the tip at x.
-        const double dx = crutch ? 0.0 : m.points()[sphere.point].location.x() - m.points()[anchor].location.x();
+        const double dx =
+            crutch ? 0.0 : m.points()[sphere.point].location.x() - m.points()[anchor].location.x();
         PointTarget t{sphere.point, Eigen::Vector3d(x + dx, sphere.radius + height_offset, 0.0), {1, 1, 0}};
         if (!planar && crutch) t.target.z() = c.side == "right" ? 0.3 : -0.3, t.weight.z() = 1.0;
         targets.push_back(t);
@@ -128,7 +138,8 @@ CycleMotion parametricMotion(const GaitProblem& g) {
         addIfPresent(free, coordinate(m, "elbow_flex" + s_));
         if (!planar) addIfPresent(free, coordinate(m, "arm_add" + s_));
       } else {
-        for (const char* j : {"hip_flexion", "knee_angle", "ankle_angle"}) addIfPresent(free, coordinate(m, j + s_));
+        for (const char* j : {"hip_flexion", "knee_angle", "ankle_angle"})
+          addIfPresent(free, coordinate(m, j + s_));
       }
     }
     ik.solve(q, free, targets, reference, 1e-4, 80);
@@ -142,13 +153,16 @@ namespace {
 
 /// Periodic central differences of samples over a cycle [0, 1] (the last sample repeats the first, but for
 /// the forward translation, which advances by `advance`).
-Eigen::MatrixXd cyclicDerivative(const Eigen::MatrixXd& v, double duration, const Eigen::RowVectorXd& advance) {
+Eigen::MatrixXd cyclicDerivative(const Eigen::MatrixXd& v, double duration,
+                                 const Eigen::RowVectorXd& advance) {
   const int n = static_cast<int>(v.rows()) - 1;  // distinct samples
   const double h = duration / n;
   Eigen::MatrixXd d(n + 1, v.cols());
   for (int k = 0; k < n; ++k) {
-    const Eigen::RowVectorXd next = k + 1 <= n ? Eigen::RowVectorXd(v.row(k + 1)) : Eigen::RowVectorXd(v.row(1) + advance);
-    const Eigen::RowVectorXd prev = k > 0 ? Eigen::RowVectorXd(v.row(k - 1)) : Eigen::RowVectorXd(v.row(n - 1) - advance);
+    const Eigen::RowVectorXd next =
+        k + 1 <= n ? Eigen::RowVectorXd(v.row(k + 1)) : Eigen::RowVectorXd(v.row(1) + advance);
+    const Eigen::RowVectorXd prev =
+        k > 0 ? Eigen::RowVectorXd(v.row(k - 1)) : Eigen::RowVectorXd(v.row(n - 1) - advance);
     d.row(k) = (next - prev) / (2.0 * h);
   }
   d.row(n) = d.row(0);
@@ -166,7 +180,8 @@ ocp::Guess guessFromMotion(const GaitProblem& g, const CycleMotion& motion) {
   const Eigen::MatrixXd qd = cyclicDerivative(motion.q, g.duration, advance);
   const Eigen::MatrixXd qdd = cyclicDerivative(qd, g.duration, Eigen::RowVectorXd::Zero(m.nq()));
   const Eigen::MatrixXd jerk = cyclicDerivative(qdd, g.duration, Eigen::RowVectorXd::Zero(m.nq()));
-  const Eigen::MatrixXd grf_rate = cyclicDerivative(motion.grf, g.duration, Eigen::RowVectorXd::Zero(motion.grf.cols()));
+  const Eigen::MatrixXd grf_rate =
+      cyclicDerivative(motion.grf, g.duration, Eigen::RowVectorXd::Zero(motion.grf.cols()));
 
   // Torques by inverse dynamics with the static split applied vertically under each stance contact.
   const int na = static_cast<int>(g.actuated.size());
@@ -178,11 +193,13 @@ ocp::Guess guessFromMotion(const GaitProblem& g, const CycleMotion& motion) {
       const Contact& contact = g.contacts.contacts[c];
       const double share = motion.grf(k, static_cast<int>(c)) / static_cast<double>(contact.spheres.size());
       for (const ContactSphere& sphere : contact.spheres)
-        external.push_back({sphere.body, sphere.location, Eigen::Vector3d(0.0, share, 0.0), Eigen::Vector3d::Zero()});
+        external.push_back(
+            {sphere.body, sphere.location, Eigen::Vector3d(0.0, share, 0.0), Eigen::Vector3d::Zero()});
     }
-    const Eigen::VectorXd t = multibody::inverseDynamics<double>(m, data, motion.q.row(k).transpose(),
-                                                                 qd.row(k).transpose(), qdd.row(k).transpose(), external);
-    for (int a = 0; a < na; ++a) tau(k, a) = std::clamp(t[g.actuated[a]], -g.config.actuation.max_torque, g.config.actuation.max_torque);
+    const Eigen::VectorXd t = multibody::inverseDynamics<double>(
+        m, data, motion.q.row(k).transpose(), qd.row(k).transpose(), qdd.row(k).transpose(), external);
+    for (int a = 0; a < na; ++a)
+      tau(k, a) = std::clamp(t[g.actuated[a]], -g.config.actuation.max_torque, g.config.actuation.max_torque);
   }
   const Eigen::MatrixXd tau_rate = cyclicDerivative(tau, g.duration, Eigen::RowVectorXd::Zero(na));
 
@@ -225,10 +242,92 @@ ocp::Guess guessFromMotion(const GaitProblem& g, const CycleMotion& motion) {
   return guess;
 }
 
-ocp::Guess initialGuess(const GaitProblem& g, const std::string& /*base_dir*/) {
-  if (g.config.guess.type == "parametric") return guessFromMotion(g, parametricMotion(g));
-  throw std::invalid_argument("guess.type: '" + g.config.guess.type +
-                              "' guesses are read by the solve layer (gait/solve.hpp), not here");
+namespace {
+
+std::string resolvePath(const std::string& file, const std::string& base_dir) {
+  const std::filesystem::path p(file);
+  return p.is_absolute() ? file : (std::filesystem::path(base_dir) / p).string();
+}
+
+/// Linear interpolation of column `c` of a table at time t (held constant beyond its ends).
+double interpolate(const io::StorageTable& table, int c, double t) {
+  const Eigen::VectorXd time = table.time();
+  const int n = static_cast<int>(time.size());
+  if (t <= time[0]) return table.values(0, c);
+  if (t >= time[n - 1]) return table.values(n - 1, c);
+  const int k = static_cast<int>(std::upper_bound(time.data(), time.data() + n, t) - time.data()) - 1;
+  const double a = (t - time[k]) / (time[k + 1] - time[k]);
+  return (1.0 - a) * table.values(k, c) + a * table.values(k + 1, c);
+}
+
+}  // namespace
+
+ocp::Guess solutionGuess(const GaitProblem& g, const std::string& file) {
+  std::filesystem::path folder(file);
+  if (folder.filename() == "result.json") folder = folder.parent_path();
+  if (!std::filesystem::is_directory(folder))
+    throw std::invalid_argument("guess.file: '" + file + "' is not a result folder (or its result.json)");
+  const io::StorageTable states = io::readStorageFile((folder / "states.sto").string());
+  const io::StorageTable controls = io::readStorageFile((folder / "controls.sto").string());
+  // The previous cycle is stretched onto this one's duration (any mesh, any duration).
+  const double old_duration = states.time()[states.values.rows() - 1];
+  const double stretch = g.duration / old_duration;
+  ocp::PhaseGuess p;
+  for (int k = 0; k < states.values.rows(); ++k) p.time.push_back(states.values(k, 0) * stretch);
+  for (size_t c = 1; c < states.names.size(); ++c) {
+    std::vector<double> v(states.values.rows());
+    for (int k = 0; k < states.values.rows(); ++k) v[k] = states.values(k, static_cast<int>(c));
+    p.columns[states.names[c]] = v;
+  }
+  for (size_t c = 1; c < controls.names.size(); ++c) {
+    std::vector<double> v(p.time.size());
+    for (size_t k = 0; k < p.time.size(); ++k)
+      v[k] = interpolate(controls, static_cast<int>(c), p.time[k] / stretch);
+    p.columns[controls.names[c]] = v;
+  }
+  // The forward translation follows this configuration's stride.
+  if (auto it = p.columns.find("pelvis_tx"); it != p.columns.end()) {
+    const double old_stride = it->second.back() - it->second.front();
+    for (double& x : it->second) x = (x - p.columns["pelvis_tx"].front()) * g.config.gait.stride / old_stride;
+  }
+  ocp::Guess guess;
+  guess.phases.push_back(p);
+  return guess;
+}
+
+CycleMotion motionFileMotion(const GaitProblem& g, const std::string& path) {
+  // A recorded motion (e.g. normal gait) preprocessed toward crutch gait as in the reference framework: its
+  // legs, pelvis and trunk over one cycle, the arms placed on the crutches by inverse kinematics (parametric
+  // guess), and the load shared with the crutches by the static split.
+  const io::StorageTable table = io::readStorageFile(path);
+  CycleMotion motion = parametricMotion(g);
+  const multibody::Model& m = *g.model;
+  const double t0 = table.time()[0], t1 = table.time()[table.values.rows() - 1];
+  std::vector<std::string> used;
+  for (int i = 0; i < m.nq(); ++i) {
+    const auto& coord = m.coordinates()[i];
+    const int c = table.column(coord.name);
+    if (c < 0 || coord.name.rfind("arm_", 0) == 0 || coord.name.rfind("elbow_", 0) == 0) continue;
+    used.push_back(coord.name);
+    const double scale =
+        table.in_degrees && coord.type == multibody::MotionType::Rotation ? M_PI / 180.0 : 1.0;
+    for (int k = 0; k < motion.s.size(); ++k)
+      motion.q(k, i) = scale * interpolate(table, c, t0 + motion.s[k] * (t1 - t0));
+  }
+  if (used.empty())
+    throw std::invalid_argument("guess.file: '" + path +
+                                "' has no column named after a coordinate of the model");
+  // The motion's own forward travel is replaced by this configuration's stride.
+  const int tx = m.coordinateIndex("pelvis_tx");
+  for (int k = 0; k < motion.s.size(); ++k) motion.q(k, tx) = g.config.gait.stride * motion.s[k];
+  return motion;
+}
+
+ocp::Guess initialGuess(const GaitProblem& g, const std::string& base_dir) {
+  if (g.config.guess.type == "solution") return solutionGuess(g, resolvePath(g.config.guess.file, base_dir));
+  if (g.config.guess.type == "motion")
+    return guessFromMotion(g, motionFileMotion(g, resolvePath(g.config.guess.file, base_dir)));
+  return guessFromMotion(g, parametricMotion(g));
 }
 
 }  // namespace crutchgait::gait

@@ -40,8 +40,9 @@ Eigen::Vector3d PointInverseKinematics::position(const Eigen::VectorXd& q, int p
 }
 
 double PointInverseKinematics::solve(Eigen::VectorXd& q, const std::vector<int>& free,
-                                     const std::vector<PointTarget>& targets, const Eigen::VectorXd& reference,
-                                     double regularization, int iterations) const {
+                                     const std::vector<PointTarget>& targets,
+                                     const Eigen::VectorXd& reference, double regularization,
+                                     int iterations) const {
   const int nf = static_cast<int>(free.size());
   const int nt = static_cast<int>(targets.size());
   const int np = static_cast<int>(model_.points().size());

@@ -28,12 +28,15 @@ std::string resolve(const std::string& file, const std::string& base_dir) {
   return p.is_absolute() ? file : (std::filesystem::path(base_dir) / p).string();
 }
 
-bool isRoot(const multibody::Coordinate& c) { return c.name.rfind("pelvis_", 0) == 0; }
+bool isRoot(const multibody::Coordinate& c) {
+  return c.name.rfind("pelvis_", 0) == 0;
+}
 
 /// Bounds of each coordinate for walking: the model's ranges, the forward translation limited to the stride.
 Bounds coordinateBounds(const multibody::Coordinate& c, const GaitConfig& config) {
   if (c.name == "pelvis_tx") return {-0.5, config.gait.stride + 0.5};
-  if (c.name == "pelvis_tilt" || c.name == "pelvis_list" || c.name == "pelvis_rotation") return {-45 * kDeg, 45 * kDeg};
+  if (c.name == "pelvis_tilt" || c.name == "pelvis_list" || c.name == "pelvis_rotation")
+    return {-45 * kDeg, 45 * kDeg};
   return {c.lower, c.upper};
 }
 
@@ -46,7 +49,9 @@ void injuredLegBounds(const std::string& coordinate, const GaitConfig& config, B
   if (coordinate == "knee_angle" + s) b = {-90 * kDeg, -30 * kDeg};
 }
 
-double speedMagnitude(const multibody::Coordinate& c) { return c.type == MotionType::Rotation ? 3.0 : 1.0; }
+double speedMagnitude(const multibody::Coordinate& c) {
+  return c.type == MotionType::Rotation ? 3.0 : 1.0;
+}
 
 /// The node function's view of one node: kinematics, contact forces and inverse dynamics.
 struct NodeDynamics {
@@ -223,11 +228,10 @@ AD actuatorTorque(const GaitProblem& g, const ocp::NodeInput<AD>& in, const Node
   if (l.tau_state >= 0) return in.x[l.tau_state + k];
   if (l.tau_control >= 0) return in.u[l.tau_control + k];
   const int i = g.actuated[k];
-  return biomech::mtgTorque<AD>(g.mtg[k], in.u[l.activation_positive + k], in.u[l.activation_negative + k], n.q[i],
-                                n.qd[i])
+  return biomech::mtgTorque<AD>(g.mtg[k], in.u[l.activation_positive + k], in.u[l.activation_negative + k],
+                                n.q[i], n.qd[i])
       .total;
 }
-
 
 void addGaitDynamics(GaitProblem& g, ocp::Phase& phase) {
   const VariableLayout l = g.layout;
@@ -248,11 +252,27 @@ void addGaitDynamics(GaitProblem& g, ocp::Phase& phase) {
 
 /// First path-constraint index of each group (declared in this order).
 struct PathLayout {
-  int dynamics = 0, residuals = 0, grf = 0, clearance = 0, tip_slip = 0, symmetry = 0, follow = -1, lateral = -1;
+  int dynamics = 0, residuals = 0, grf = 0, clearance = 0, tip_slip = 0, symmetry = 0, follow = -1,
+      lateral = -1;
   int slip_per_tip = 1, symmetry_count = 0;
+  /// Spheres (global index over the contact set, and their contact) with a clearance constraint; and the
+  /// crutch tips with a no-slip constraint. Duplicates are left out: identical constraints violate the
+  /// constraint qualification and make Ipopt regularize (in 2D the medial and lateral ball spheres coincide,
+  /// and the left crutch mirrors the right one).
+  std::vector<int> clearance_spheres, clearance_contacts, slip_spheres;
 };
 
-bool planar(const multibody::Model& model) { return !model.hasCoordinate("pelvis_tz"); }
+/// Global sphere index -> contact index.
+std::vector<int> sphereContacts(const ContactSet& set) {
+  std::vector<int> out;
+  for (size_t c = 0; c < set.contacts.size(); ++c)
+    for (size_t k = 0; k < set.contacts[c].spheres.size(); ++k) out.push_back(static_cast<int>(c));
+  return out;
+}
+
+bool planar(const multibody::Model& model) {
+  return !model.hasCoordinate("pelvis_tz");
+}
 
 PathLayout declarePathConstraints(GaitProblem& g, ocp::Phase& phase) {
   const multibody::Model& model = *g.model;
@@ -277,24 +297,42 @@ PathLayout declarePathConstraints(GaitProblem& g, ocp::Phase& phase) {
     mag["grf_" + c.name] = g.body_weight;
   }
   p.clearance = static_cast<int>(phase.pathConstraints().size());
-  for (const Contact& c : g.contacts.contacts)
-    for (const ContactSphere& s : c.spheres) {
-      const std::string name = "clearance_" + model.points()[s.point].name;
-      phase.declarePathConstraint(name, Bounds::free());
-      mag[name] = 0.05;
-    }
+  const bool mirrored = planar(model);
+  const std::vector<int> owner = sphereContacts(g.contacts);
+  std::vector<std::pair<int, ContactSphere>> kept;
+  for (int sphere = 0; sphere < static_cast<int>(owner.size()); ++sphere) {
+    const Contact& c = g.contacts.contacts[owner[sphere]];
+    int first = 0;
+    for (int k = 0; k < owner[sphere]; ++k) first += static_cast<int>(g.contacts.contacts[k].spheres.size());
+    const ContactSphere& s = c.spheres[sphere - first];
+    if (mirrored && c.name == "crutch_l") continue;
+    const bool duplicate = mirrored && std::any_of(kept.begin(), kept.end(), [&](const auto& other) {
+                             return other.second.body == s.body && other.second.radius == s.radius &&
+                                    (other.second.location - s.location).template head<2>().norm() < 1e-9;
+                           });
+    if (duplicate) continue;
+    kept.push_back({sphere, s});
+    p.clearance_spheres.push_back(sphere);
+    p.clearance_contacts.push_back(owner[sphere]);
+    const std::string name = "clearance_" + model.points()[s.point].name;
+    phase.declarePathConstraint(name, Bounds::free());
+    mag[name] = 0.05;
+    if (c.kind == "crutch") p.slip_spheres.push_back(sphere);
+  }
   p.tip_slip = static_cast<int>(phase.pathConstraints().size());
-  p.slip_per_tip = planar(model) ? 1 : 2;
-  for (const char* side : {"r", "l"})
+  p.slip_per_tip = mirrored ? 1 : 2;
+  for (int sphere : p.slip_spheres)
     for (int k = 0; k < p.slip_per_tip; ++k) {
-      const std::string name = std::string("tip_slip_") + (k == 0 ? "x_" : "z_") + side;
+      const std::string name =
+          std::string("tip_slip_") + (k == 0 ? "x_" : "z_") + g.contacts.contacts[owner[sphere]].name;
       phase.declarePathConstraint(name, Bounds::free());
       mag[name] = 0.1;
     }
   p.symmetry = static_cast<int>(phase.pathConstraints().size());
   if (planar(model)) {
     // Both crutches in one plane: without this one crutch takes ~1 BW and the other ~0.1 BW (design s. 9).
-    for (const char* c : {"arm_flex", "elbow_flex"}) phase.declarePathConstraint(std::string("crutch_symmetry_") + c, Bounds::fixed(0.0));
+    for (const char* c : {"arm_flex", "elbow_flex"})
+      phase.declarePathConstraint(std::string("crutch_symmetry_") + c, Bounds::fixed(0.0));
     p.symmetry_count = 2;
   } else {
     phase.declarePathConstraint("crutch_symmetry_x", {-0.05, 0.05});
@@ -328,12 +366,12 @@ void setScheduleBounds(const GaitProblem& g, const PathLayout& p, ocp::Phase& ph
         }
     }
     if (b.path_lower.size() == 0) return;  // the final node has no path constraints
-    int sphere = 0;
-    for (const Contact& c : g.contacts.contacts)
-      for (size_t k = 0; k < c.spheres.size(); ++k, ++sphere)
-        if (g.schedule.inSwing(c.group, s)) b.path_lower[p.clearance + sphere] = kSwingClearance;
+    for (size_t k = 0; k < p.clearance_spheres.size(); ++k)
+      if (g.schedule.inSwing(g.contacts.contacts[p.clearance_contacts[k]].group, s))
+        b.path_lower[p.clearance + static_cast<int>(k)] = kSwingClearance;
     const bool crutch_stance = !g.schedule.inSwing(ContactGroup::Crutches, s);
-    for (int k = 0; k < 2 * p.slip_per_tip; ++k)
+    const int slips = static_cast<int>(p.slip_spheres.size()) * p.slip_per_tip;
+    for (int k = 0; k < slips; ++k)
       if (crutch_stance) b.path_lower[p.tip_slip + k] = b.path_upper[p.tip_slip + k] = 0.0;
     if (p.follow >= 0 && !g.schedule.inSwing(ContactGroup::InjuredFoot, s))
       for (int k = 0; k < 2; ++k) {
@@ -394,23 +432,24 @@ void addGaitNodeFunction(GaitProblem& g, ocp::Phase& phase, const PathLayout& p,
       residuals += r * r;
     }
     AD grf_rate(0);
-    int sphere = 0, slip = 0;
     for (size_t c = 0; c < g.contacts.contacts.size(); ++c) {
-      const Contact& contact = g.contacts.contacts[c];
-      out.path[p.grf + static_cast<int>(c)] = in.x[l.grf_state + static_cast<int>(c)] - n.contact.resultant[c].y();
+      out.path[p.grf + static_cast<int>(c)] =
+          in.x[l.grf_state + static_cast<int>(c)] - n.contact.resultant[c].y();
       const AD rate = in.u[l.grf_rate + static_cast<int>(c)] / g.body_weight;
       grf_rate += rate * rate;
-      for (size_t k = 0; k < contact.spheres.size(); ++k, ++sphere) {
-        out.path[p.clearance + sphere] = n.contact.clearance[sphere];
-        if (contact.kind != "crutch") continue;
-        out.path[p.tip_slip + slip++] = n.contact.centre_velocity[sphere].x();
-        if (p.slip_per_tip == 2) out.path[p.tip_slip + slip++] = n.contact.centre_velocity[sphere].z();
-      }
+    }
+    for (size_t k = 0; k < p.clearance_spheres.size(); ++k)
+      out.path[p.clearance + static_cast<int>(k)] = n.contact.clearance[p.clearance_spheres[k]];
+    int slip = 0;
+    for (int sphere : p.slip_spheres) {
+      out.path[p.tip_slip + slip++] = n.contact.centre_velocity[sphere].x();
+      if (p.slip_per_tip == 2) out.path[p.tip_slip + slip++] = n.contact.centre_velocity[sphere].z();
     }
     if (p.lateral < 0) {
       for (int k = 0; k < p.symmetry_count; ++k) {
         const std::string c = k == 0 ? "arm_flex" : "elbow_flex";
-        out.path[p.symmetry + k] = n.q[model.coordinateIndex(c + "_r")] - n.q[model.coordinateIndex(c + "_l")];
+        out.path[p.symmetry + k] =
+            n.q[model.coordinateIndex(c + "_r")] - n.q[model.coordinateIndex(c + "_l")];
       }
     } else {
       const int r = g.contacts.index("crutch_r"), lft = g.contacts.index("crutch_l");
@@ -435,7 +474,8 @@ void addGaitNodeFunction(GaitProblem& g, ocp::Phase& phase, const PathLayout& p,
       const AD ankle_x = multibody::pointPosition<AD>(model, data, model.pointIndex("ankle_centre" + s)).x();
       for (int k = 0; k < 2; ++k) {
         const std::string tip = k == 0 ? "crutch_tip_r" : "crutch_tip_l";
-        out.path[p.follow + k] = multibody::pointPosition<AD>(model, data, model.pointIndex(tip)).x() - ankle_x;
+        out.path[p.follow + k] =
+            multibody::pointPosition<AD>(model, data, model.pointIndex(tip)).x() - ankle_x;
       }
     }
     AD accelerations(0), jerk(0);
@@ -490,22 +530,26 @@ void addGaitEndpointConstraints(GaitProblem& g) {
     // The reference's initial foot separation: the healthy foot has just landed ahead by half a stride.
     const GaitProblem* gp = &g;
     const double half = 0.5 * g.config.gait.stride;
-    g.ocp.addBoundaryConstraint("initial_foot_separation", {half - 0.1 * half, half + 0.1 * half},
-                                [gp](const auto& in) {
-                                  const multibody::Model& m = *gp->model;
-                                  multibody::Data<AD> data(m);
-                                  multibody::forwardKinematics<AD>(m, data, in.phase(0).x0.segment(0, m.nq()));
-                                  const bool right = gp->config.gait.injured_side == "right";
-                                  const AD healthy = multibody::pointPosition<AD>(
-                                      m, data, m.pointIndex(right ? "ankle_centre_l" : "ankle_centre_r")).x();
-                                  const AD injured = multibody::pointPosition<AD>(
-                                      m, data, m.pointIndex(right ? "ankle_centre_r" : "ankle_centre_l")).x();
-                                  return healthy - injured;
-                                });
+    g.ocp.addBoundaryConstraint(
+        "initial_foot_separation", {half - 0.1 * half, half + 0.1 * half}, [gp](const auto& in) {
+          const multibody::Model& m = *gp->model;
+          multibody::Data<AD> data(m);
+          multibody::forwardKinematics<AD>(m, data, in.phase(0).x0.segment(0, m.nq()));
+          const bool right = gp->config.gait.injured_side == "right";
+          const AD healthy =
+              multibody::pointPosition<AD>(m, data, m.pointIndex(right ? "ankle_centre_l" : "ankle_centre_r"))
+                  .x();
+          const AD injured =
+              multibody::pointPosition<AD>(m, data, m.pointIndex(right ? "ankle_centre_r" : "ankle_centre_l"))
+                  .x();
+          return healthy - injured;
+        });
   }
 }
 
-std::string mtgPath(const std::string& name) { return io::modelsDirectory() + "/mtg/" + name + ".toml"; }
+std::string mtgPath(const std::string& name) {
+  return io::modelsDirectory() + "/mtg/" + name + ".toml";
+}
 
 std::vector<biomech::MtgPair> mtgPairsFor(const GaitProblem& g, const std::string& /*base_dir*/) {
   const multibody::Model& model = *g.model;
@@ -519,17 +563,19 @@ std::vector<biomech::MtgPair> mtgPairsFor(const GaitProblem& g, const std::strin
     height = s.height_m;
     sex = s.sex == biomech::Sex::Male ? "male" : "female";
   } else {
-    throw std::invalid_argument("actuation.mtg_set: with a model file, name the strength source: the MTG sets "
-                                "are scaled by body height, which a model file does not state");
+    throw std::invalid_argument(
+        "actuation.mtg_set: with a model file, name the strength source: the MTG sets "
+        "are scaled by body height, which a model file does not state");
   }
   const biomech::SubjectScaling scaling{mass, height};
-  const std::string first = g.config.actuation.mtg_set == "default" ? "anderson2007_young_" + sex
-                                                                    : g.config.actuation.mtg_set;
+  const std::string first =
+      g.config.actuation.mtg_set == "default" ? "anderson2007_young_" + sex : g.config.actuation.mtg_set;
   std::vector<biomech::MtgSet> sets;
   for (const std::string& name : {first, std::string("gymnast_whole_body"), std::string("generic")}) {
     if (!sets.empty() && name == first) continue;
     if (!std::filesystem::exists(mtgPath(name)))
-      throw std::invalid_argument("actuation.mtg_set: no MTG set '" + name + "' (looked for " + mtgPath(name) + ")");
+      throw std::invalid_argument("actuation.mtg_set: no MTG set '" + name + "' (looked for " +
+                                  mtgPath(name) + ")");
     sets.push_back(biomech::loadMtgSet(mtgPath(name), scaling));
   }
   std::vector<const biomech::MtgSet*> priority;

@@ -7,9 +7,12 @@ namespace crutchgait::gait {
 
 const std::vector<Window>& ContactSchedule::swing(ContactGroup group) const {
   switch (group) {
-    case ContactGroup::HealthyFoot: return healthy_foot_swing;
-    case ContactGroup::InjuredFoot: return injured_foot_swing;
-    default: return crutch_swing;
+    case ContactGroup::HealthyFoot:
+      return healthy_foot_swing;
+    case ContactGroup::InjuredFoot:
+      return injured_foot_swing;
+    default:
+      return crutch_swing;
   }
 }
 

@@ -15,7 +15,8 @@ nlp::IpoptOptions ipoptOptionsFor(const GaitConfig& config) {
   o.set("hessian_approximation", config.solver.hessian);
   o.set("print_level", config.solver.print_level);
   o.set("mu_strategy", "adaptive");
-  for (const auto& [name, value] : config.solver.ipopt) std::visit([&o, &name](const auto& v) { o.set(name, v); }, value);
+  for (const auto& [name, value] : config.solver.ipopt)
+    std::visit([&o, &name](const auto& v) { o.set(name, v); }, value);
   return o;
 }
 
@@ -83,8 +84,8 @@ GaitResult gaitResultFrom(const GaitProblem& g, const nlp::OcpResult& ocp) {
     r.mtg_components = series(parts, n);
   }
   for (const Contact& c : g.contacts.contacts)
-    r.contacts.push_back({c.name, c.kind, c.side, c.role, Eigen::MatrixXd::Zero(n, 3), Eigen::MatrixXd::Zero(n, 3),
-                          Eigen::MatrixXd::Zero(n, 3)});
+    r.contacts.push_back({c.name, c.kind, c.side, c.role, Eigen::MatrixXd::Zero(n, 3),
+                          Eigen::MatrixXd::Zero(n, 3), Eigen::MatrixXd::Zero(n, 3)});
 
   multibody::Data<double> data(m);
   ContactState<double> contact;
@@ -104,8 +105,10 @@ GaitResult gaitResultFrom(const GaitProblem& g, const nlp::OcpResult& ocp) {
       const int i = g.actuated[a];
       r.joint_torques_id.values(k, a) = tau[i];
       double actuator = 0.0;
-      if (l.tau_state >= 0) actuator = x[l.tau_state + a];
-      else if (l.tau_control >= 0) actuator = uk[l.tau_control + a];
+      if (l.tau_state >= 0)
+        actuator = x[l.tau_state + a];
+      else if (l.tau_control >= 0)
+        actuator = uk[l.tau_control + a];
       else {
         const double ap = uk[l.activation_positive + a], an = uk[l.activation_negative + a];
         const auto t = biomech::mtgTorque<double>(g.mtg[a], ap, an, q[i], qd[i]);
@@ -123,7 +126,8 @@ GaitResult gaitResultFrom(const GaitProblem& g, const nlp::OcpResult& ocp) {
     for (size_t c = 0; c < g.contacts.contacts.size(); ++c) {
       const Contact& spec = g.contacts.contacts[c];
       ContactTrajectory& out = r.contacts[c];
-      Eigen::Vector3d force = Eigen::Vector3d::Zero(), weighted = Eigen::Vector3d::Zero(), mean = Eigen::Vector3d::Zero();
+      Eigen::Vector3d force = Eigen::Vector3d::Zero(), weighted = Eigen::Vector3d::Zero(),
+                      mean = Eigen::Vector3d::Zero();
       double fy = 0.0;
       const int first = sphere;
       for (size_t s = 0; s < spec.spheres.size(); ++s, ++sphere) {
@@ -135,9 +139,11 @@ GaitResult gaitResultFrom(const GaitProblem& g, const nlp::OcpResult& ocp) {
         fy += w;
       }
       // Centre of pressure: vertical-force-weighted contact points (the mean point when unloaded).
-      const Eigen::Vector3d point = fy > 1e-6 ? Eigen::Vector3d(weighted / fy) : Eigen::Vector3d(mean / spec.spheres.size());
+      const Eigen::Vector3d point =
+          fy > 1e-6 ? Eigen::Vector3d(weighted / fy) : Eigen::Vector3d(mean / spec.spheres.size());
       Eigen::Vector3d torque = Eigen::Vector3d::Zero();
-      for (int s = first; s < sphere; ++s) torque += (contact.application[s] - point).cross(contact.external[s].force);
+      for (int s = first; s < sphere; ++s)
+        torque += (contact.application[s] - point).cross(contact.external[s].force);
       out.force.row(k) = force.transpose();
       out.point.row(k) = point.transpose();
       out.torque.row(k) = torque.transpose();

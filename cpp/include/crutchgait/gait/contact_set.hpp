@@ -48,11 +48,11 @@ ContactSet contactSetFor(const multibody::Model& model, const std::string& injur
 /// contact, and the height of the lowest point of every sphere (for clearance constraints).
 template <class S>
 struct ContactState {
-  std::vector<multibody::ExternalForce<S>> external;    ///< per sphere, in contact order
-  std::vector<multibody::Vector3<S>> resultant;         ///< per contact [N]
-  std::vector<multibody::Vector3<S>> application;       ///< per sphere: contact point (world)
-  std::vector<S> clearance;                             ///< per sphere: lowest point above ground [m]
-  std::vector<multibody::Vector3<S>> centre_velocity;   ///< per sphere (world)
+  std::vector<multibody::ExternalForce<S>> external;   ///< per sphere, in contact order
+  std::vector<multibody::Vector3<S>> resultant;        ///< per contact [N]
+  std::vector<multibody::Vector3<S>> application;      ///< per sphere: contact point (world)
+  std::vector<S> clearance;                            ///< per sphere: lowest point above ground [m]
+  std::vector<multibody::Vector3<S>> centre_velocity;  ///< per sphere (world)
 };
 
 template <class S>
@@ -82,7 +82,8 @@ void evaluateContacts(const multibody::Model& model, const multibody::Data<S>& d
         const Vector3<S> down = Vector3<S>(S(0), S(-sphere.radius), S(0));
         const Vector3<S> bottom = centre + down;
         const Vector3<S> axis_point = multibody::pointPosition<S>(model, data, contact.axis_point);
-        const auto f = biomech::crutchContactForce<S>(set.crutch, bottom, velocity + omega.cross(down), axis_point);
+        const auto f =
+            biomech::crutchContactForce<S>(set.crutch, bottom, velocity + omega.cross(down), axis_point);
         force = f.force;
         point = bottom;
       }

@@ -16,9 +16,9 @@ struct GaitProblem;
 /// A motion over one cycle: coordinates (radians, metres) at normalized times s in [0, 1], and the vertical
 /// force of every contact (in contact order).
 struct CycleMotion {
-  Eigen::VectorXd s;     ///< strictly increasing from 0 to 1
-  Eigen::MatrixXd q;     ///< samples x nq
-  Eigen::MatrixXd grf;   ///< samples x contacts, vertical force [N]
+  Eigen::VectorXd s;    ///< strictly increasing from 0 to 1
+  Eigen::MatrixXd q;    ///< samples x nq
+  Eigen::MatrixXd grf;  ///< samples x contacts, vertical force [N]
 };
 
 /// Kinematics that follow the schedule: stance contacts stay put on the ground, swing contacts clear it.
@@ -28,8 +28,15 @@ CycleMotion parametricMotion(const GaitProblem& problem);
 Eigen::VectorXd staticWeightSplit(const GaitProblem& problem, double s);
 
 /// A complete guess (states and controls by name) from a motion: speeds and accelerations by periodic
-/// differences, torques by inverse dynamics under the static weight split, MTG activations from those torques.
+/// differences, torques by inverse dynamics under the static weight split, MTG activations from those
+/// torques.
 ocp::Guess guessFromMotion(const GaitProblem& problem, const CycleMotion& motion);
+
+/// A previous result (its folder or result.json), on any mesh, stretched onto this cycle's duration.
+ocp::Guess solutionGuess(const GaitProblem& problem, const std::string& file);
+
+/// A recorded motion (.mot/.sto/.csv, columns named after coordinates) preprocessed toward crutch gait.
+CycleMotion motionFileMotion(const GaitProblem& problem, const std::string& path);
 
 /// The guess the configuration asks for (guess.type: parametric, solution, motion).
 ocp::Guess initialGuess(const GaitProblem& problem, const std::string& base_dir);

@@ -24,9 +24,9 @@ class PointInverseKinematics {
   PointInverseKinematics(const PointInverseKinematics&) = delete;
   PointInverseKinematics& operator=(const PointInverseKinematics&) = delete;
 
-  /// Moves the coordinates `free` of q (within their ranges) to reach the targets; the other coordinates stay.
-  /// `regularization` pulls the free coordinates gently toward their values in `reference`.
-  /// Returns the remaining weighted error norm [m].
+  /// Moves the coordinates `free` of q (within their ranges) to reach the targets; the other coordinates
+  /// stay. `regularization` pulls the free coordinates gently toward their values in `reference`. Returns the
+  /// remaining weighted error norm [m].
   double solve(Eigen::VectorXd& q, const std::vector<int>& free, const std::vector<PointTarget>& targets,
                const Eigen::VectorXd& reference, double regularization = 1e-3, int iterations = 50) const;
 

@@ -21,7 +21,7 @@ namespace crutchgait::gait {
 /// Where each group of variables sits in the state and control vectors (-1: absent).
 struct VariableLayout {
   int nq = 0;
-  int q = 0, qd = 0, qdd_state = -1, tau_state = -1, grf_state = -1;       ///< states
+  int q = 0, qd = 0, qdd_state = -1, tau_state = -1, grf_state = -1;      ///< states
   int qdd_control = -1, jerk = -1, tau_rate = -1, tau_control = -1;       ///< controls
   int activation_positive = -1, activation_negative = -1, grf_rate = -1;  ///< controls
   int states = 0, controls = 0;
@@ -33,13 +33,13 @@ struct GaitProblem {
   ContactSet contacts;
   ContactSchedule schedule;
   VariableLayout layout;
-  std::vector<int> actuated;  ///< coordinate indices with actuators (all but the pelvis)
-  std::vector<int> root;      ///< pelvis coordinates (residual actuators only)
+  std::vector<int> actuated;          ///< coordinate indices with actuators (all but the pelvis)
+  std::vector<int> root;              ///< pelvis coordinates (residual actuators only)
   std::vector<biomech::MtgPair> mtg;  ///< one per actuated coordinate (mtg actuation)
-  double body_weight = 0.0;    ///< N
-  double system_weight = 0.0;  ///< N, body plus crutches
-  double duration = 0.0;       ///< s, stride / speed
-  double torque_scale = 0.0;   ///< N m, normalizes the effort term
+  double body_weight = 0.0;           ///< N
+  double system_weight = 0.0;         ///< N, body plus crutches
+  double duration = 0.0;              ///< s, stride / speed
+  double torque_scale = 0.0;          ///< N m, normalizes the effort term
 
   ocp::Problem ocp;
   transcription::Mesh mesh;

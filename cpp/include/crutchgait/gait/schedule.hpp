@@ -22,7 +22,8 @@ struct ContactSchedule {
   std::vector<Window> injured_foot_swing;
   std::vector<Window> crutch_swing;
   bool injured_foot_bears_weight = true;  ///< false: the injured foot stays in the air all cycle
-  /// Where the injured foot must carry at least its minimum share (three-point: while the healthy foot swings).
+  /// Where the injured foot must carry at least its minimum share (three-point: while the healthy foot
+  /// swings).
   std::vector<Window> injured_foot_loaded;
 
   const std::vector<Window>& swing(ContactGroup group) const;

@@ -16,7 +16,7 @@ struct GaitSolveOptions {
   std::string base_dir = ".";        ///< resolves relative files of the configuration
   std::ostream* progress = nullptr;  ///< progress lines (iteration, objective, infeasibilities, elapsed)
   int progress_every = 10;
-  std::string stop_file;             ///< the solve stops cleanly when this file appears
+  std::string stop_file;  ///< the solve stops cleanly when this file appears
   std::function<bool(const nlp::IterationRecord&)> on_iteration;  ///< return false to stop
 };
 

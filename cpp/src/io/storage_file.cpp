@@ -1,0 +1,90 @@
+#include "crutchgait/io/storage_file.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+namespace crutchgait::io {
+
+int StorageTable::column(const std::string& name) const {
+  const auto it = std::find(names.begin(), names.end(), name);
+  return it == names.end() ? -1 : static_cast<int>(it - names.begin());
+}
+
+namespace {
+
+std::vector<std::string> split(const std::string& line, char separator) {
+  std::vector<std::string> out;
+  std::string item;
+  std::istringstream in(line);
+  if (separator == ' ') {
+    while (in >> item) out.push_back(item);
+    return out;
+  }
+  while (std::getline(in, item, separator)) {
+    item.erase(0, item.find_first_not_of(" \t\r"));
+    item.erase(item.find_last_not_of(" \t\r") + 1);
+    out.push_back(item);
+  }
+  return out;
+}
+
+}  // namespace
+
+StorageTable readStorageFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw StorageFileError(path + ": cannot read the file (missing or not readable)");
+  const bool csv = path.size() > 4 && path.substr(path.size() - 4) == ".csv";
+  StorageTable table;
+  std::string line;
+  int line_number = 0;
+  if (!csv) {
+    bool ended = false;
+    while (std::getline(in, line)) {
+      ++line_number;
+      if (line.rfind("inDegrees", 0) == 0) table.in_degrees = line.find("yes") != std::string::npos;
+      if (line.rfind("endheader", 0) == 0) {
+        ended = true;
+        break;
+      }
+    }
+    if (!ended) throw StorageFileError(path + ": no 'endheader' line (not an OpenSim .sto/.mot file)");
+  }
+  const char separator = csv ? ',' : '\t';
+  if (!std::getline(in, line)) throw StorageFileError(path + ": no column names after the header");
+  ++line_number;
+  table.names = split(line, line.find(separator) == std::string::npos ? ' ' : separator);
+  if (table.names.empty())
+    throw StorageFileError(path + ": line " + std::to_string(line_number) + ": no column names");
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const std::vector<std::string> items =
+        split(line, line.find(separator) == std::string::npos ? ' ' : separator);
+    if (items.size() != table.names.size())
+      throw StorageFileError(path + ": line " + std::to_string(line_number) + ": " +
+                             std::to_string(items.size()) + " values, expected " +
+                             std::to_string(table.names.size()) + " (one per column)");
+    std::vector<double> row;
+    for (const std::string& item : items) {
+      try {
+        row.push_back(std::stod(item));
+      } catch (const std::exception&) {
+        throw StorageFileError(path + ": line " + std::to_string(line_number) + ": '" + item +
+                               "' is not a number");
+      }
+    }
+    rows.push_back(row);
+  }
+  if (rows.empty()) throw StorageFileError(path + ": no data rows");
+  table.values.resize(static_cast<int>(rows.size()), static_cast<int>(table.names.size()));
+  for (size_t r = 0; r < rows.size(); ++r)
+    for (size_t c = 0; c < rows[r].size(); ++c) table.values(r, c) = rows[r][c];
+  for (int r = 1; r < table.values.rows(); ++r)
+    if (!(table.values(r, 0) > table.values(r - 1, 0)))
+      throw StorageFileError(path + ": time is not strictly increasing at data row " + std::to_string(r + 1));
+  return table;
+}
+
+}  // namespace crutchgait::io
