@@ -61,6 +61,36 @@ def _demo(args) -> int:
     return EXIT_OK
 
 
+def _solve(args) -> int:
+    from .solve import solve
+
+    result = solve(
+        args.config,
+        args.output,
+        overwrite=args.overwrite,
+        plots=False if args.no_plots else None,
+        animation=False if args.no_animation else None,
+    )
+    m = result.metadata
+    print(
+        f"status: {result.status} after {m['iterations']} iterations, {m['solve_time_s']:.1f} s "
+        f"(NLP evaluation {m['nlp_evaluation_time_s']:.1f} s)"
+    )
+    print(
+        "objective "
+        + f"{m['objective']:.6g} = "
+        + ", ".join(f"{k} {v:.4g}" for k, v in m["objective_terms"].items())
+    )
+    peaks = m.get("peaks", {})
+    if peaks:
+        print(
+            "peak vertical force [body weights]: "
+            + ", ".join(f"{k} {v['vertical_bw']:.2f}" for k, v in peaks.items())
+        )
+    print(f"result: {result.path}")
+    return EXIT_OK if result.success else EXIT_SOLVER_FAILURE
+
+
 def _check(args) -> int:
     from .config import load_config
 
@@ -121,6 +151,15 @@ def build_parser() -> argparse.ArgumentParser:
     demo.add_argument("--subject", default="female_160cm_60kg", help="reference subject")
     demo.set_defaults(run=_demo)
 
+    solve = sub.add_parser(
+        "solve", help="solve a configuration, or re-run a past result (its folder or result.json)"
+    )
+    solve.add_argument("config", help="a configuration file (TOML), or a result folder's config.toml")
+    solve.add_argument("-o", "--output", default=None, help="result folder (default: the configuration's)")
+    solve.add_argument("--overwrite", action="store_true", help="replace an existing result folder")
+    solve.add_argument("--no-plots", action="store_true", help="do not write the plots")
+    solve.add_argument("--no-animation", action="store_true", help="do not write the animation")
+    solve.set_defaults(run=_solve)
     check = sub.add_parser("check", help="validate a configuration file without solving")
     check.add_argument("config", help="TOML configuration file")
     check.set_defaults(run=_check)

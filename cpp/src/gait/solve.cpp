@@ -76,8 +76,10 @@ GaitResult gaitResultFrom(const GaitProblem& g, const nlp::OcpResult& ocp) {
   r.residuals = series(root, n);
   const bool mtg = l.activation_positive >= 0;
   if (mtg) {
+    // Activations by generator name ("knee_angle_r:extension"), as the plots expect.
     std::vector<std::string> act, parts;
-    for (const auto& a : actuated) act.push_back(a + ":positive"), act.push_back(a + ":negative");
+    for (const biomech::MtgPair& pair : g.mtg)
+      act.push_back(pair.positive.name), act.push_back(pair.negative.name);
     for (const auto& a : actuated)
       for (const char* part : {":active_positive", ":active_negative", ":passive"}) parts.push_back(a + part);
     r.activations = series(act, n);

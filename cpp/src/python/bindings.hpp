@@ -6,5 +6,6 @@
 namespace crutchgait::python {
 void bindMultibody(pybind11::module_& m);
 void bindOcp(pybind11::module_& m);
+void bindGait(pybind11::module_& m);
 void bindIo(pybind11::module_& m);
 }  // namespace crutchgait::python

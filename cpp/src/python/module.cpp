@@ -6,5 +6,6 @@ PYBIND11_MODULE(_core, m) {
   m.attr("__version__") = CRUTCHGAIT_VERSION;
   crutchgait::python::bindMultibody(m);
   crutchgait::python::bindOcp(m);
+  crutchgait::python::bindGait(m);
   crutchgait::python::bindIo(m);
 }

@@ -1,0 +1,69 @@
+// Python view of the crutch-gait layer: solve a validated configuration and write its result folder.
+#include <pybind11/iostream.h>
+#include <pybind11/stl.h>
+
+#include <iostream>
+#include <sstream>
+
+#include "bindings.hpp"
+#include "crutchgait/gait/solve.hpp"
+#include "crutchgait/io/config_file.hpp"
+#include "crutchgait/io/result_folder.hpp"
+
+namespace py = pybind11;
+
+namespace crutchgait::python {
+
+namespace {
+
+/// Progress lines go to Python's sys.stdout (so notebooks show them) in whole lines.
+class PythonLineStream : public std::stringbuf {
+ public:
+  int sync() override {
+    const std::string text = str();
+    str("");
+    if (!text.empty()) {
+      py::gil_scoped_acquire gil;
+      py::module_::import("sys").attr("stdout").attr("write")(text);
+      py::module_::import("sys").attr("stdout").attr("flush")();
+    }
+    return 0;
+  }
+};
+
+py::dict solveConfig(const std::string& toml, const std::string& source, const std::string& base_dir,
+                     const std::string& output, bool overwrite, bool progress) {
+  const gait::GaitConfig config = io::parseConfigToml(toml, source);
+  const std::string folder = io::uniqueResultFolder(output.empty() ? config.output.folder : output,
+                                                    overwrite || config.output.overwrite);
+  PythonLineStream buffer;
+  std::ostream lines(&buffer);
+  gait::GaitSolveOptions options;
+  options.base_dir = base_dir;
+  options.progress = progress ? &lines : nullptr;
+  gait::GaitResult result;
+  {
+    py::gil_scoped_release release;  // Ctrl-C reaches the solver's own SIGINT handler: a clean "interrupted"
+    result = gait::solveGait(config, options);
+    io::writeResultFolder(result, folder);
+  }
+  lines.flush();
+  py::dict out;
+  out["folder"] = folder;
+  out["success"] = result.success();
+  out["status"] = result.ocp.status_text;
+  out["iterations"] = result.ocp.iterations;
+  out["objective"] = result.ocp.objective;
+  out["solve_time_s"] = result.ocp.nlp.timing.total;
+  return out;
+}
+
+}  // namespace
+
+void bindGait(py::module_& m) {
+  m.def("solve_config", &solveConfig, py::arg("toml"), py::arg("source"), py::arg("base_dir"),
+        py::arg("output"), py::arg("overwrite"), py::arg("progress"),
+        "Validate, solve and write the result folder of a configuration given as TOML text.");
+}
+
+}  // namespace crutchgait::python

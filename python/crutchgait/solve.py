@@ -1,0 +1,58 @@
+"""Solving a configuration: the C++ engine builds, solves and writes the result folder; then the plots and
+the animation are added (unless the configuration turns them off)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from . import _core
+from .config import Config, load_config, parse_config
+from .results import Result, load_result
+
+
+def _as_config(config) -> Config:
+    if isinstance(config, Config):
+        return config
+    text = str(config)
+    if "\n" in text or "=" in text:
+        return parse_config(text)
+    path = Path(text)
+    # A past run re-runs exactly from its folder or its result.json: the config.toml written next to them.
+    if path.is_dir():
+        path = path / "config.toml"
+    elif path.suffix == ".json":
+        path = path.parent / "config.toml"
+    return load_config(path)
+
+
+def solve(
+    config,
+    output: str | Path | None = None,
+    *,
+    overwrite: bool = False,
+    progress: bool = True,
+    plots: bool | None = None,
+    animation: bool | None = None,
+) -> Result:
+    """Solve a configuration (a Config, a file path, or TOML text) and return its result.
+
+    The result folder is `output` (default: the configuration's output.folder); an existing, non-empty one
+    is never replaced unless `overwrite` (a numbered sibling is made instead). A failed or interrupted
+    solve still writes its result, with its status: check `result.success` and `result.status`.
+    """
+    cfg = _as_config(config)
+    source = Path(cfg.source)
+    base_dir = str(source.parent) if source.is_file() else "."
+    summary = _core.solve_config(
+        cfg.to_toml(), cfg.source, base_dir, "" if output is None else str(output), overwrite, progress
+    )
+    result = load_result(summary["folder"])
+    if cfg.output.plots if plots is None else plots:
+        from .plots import plot_all
+
+        plot_all(result, Path(summary["folder"]) / "plots")
+    if cfg.output.animation if animation is None else animation:
+        from .animation import animate
+
+        animate(result, summary["folder"], formats=("gif", "mp4"))
+    return result
