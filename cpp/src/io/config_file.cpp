@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "crutchgait/biomech/human_model.hpp"
+#include "crutchgait/io/closest_name.hpp"
 
 namespace crutchgait::io {
 
@@ -44,21 +45,6 @@ std::string joined(const std::vector<std::string>& items) {
   std::string out;
   for (size_t i = 0; i < items.size(); ++i) out += (i ? ", " : "") + ("'" + items[i] + "'");
   return out;
-}
-
-size_t editDistance(const std::string& a, const std::string& b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diagonal = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
 }
 
 std::string describe(const toml::node& node) {
@@ -410,15 +396,8 @@ std::vector<std::string> keysUnder(const std::string& prefix) {
 
 [[noreturn]] void unknownKey(const std::string& file, const std::string& prefix, const std::string& key) {
   const std::vector<std::string> valid = keysUnder(prefix);
-  std::string best;
-  size_t best_distance = std::numeric_limits<size_t>::max();
-  for (const std::string& v : valid) {
-    const size_t d = editDistance(key, v);
-    if (d < best_distance) best_distance = d, best = v;
-  }
   std::string message = "unknown key";
-  if (!best.empty() && best_distance <= std::max<size_t>(2, key.size() / 3))
-    message += " (did you mean '" + prefix + best + "'?)";
+  if (const auto best = closestName(key, valid)) message += " (did you mean '" + prefix + *best + "'?)";
   message += "; valid keys here: " + joined(valid);
   throw ConfigError(file, prefix + key, message);
 }

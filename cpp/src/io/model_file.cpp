@@ -11,6 +11,8 @@
 #include <sstream>
 #include <vector>
 
+#include "crutchgait/io/closest_name.hpp"
+
 namespace crutchgait::io {
 
 using multibody::BodySpec;
@@ -32,34 +34,9 @@ std::string quoted(const std::string& s) {
   return "'" + s + "'";
 }
 
-size_t editDistance(const std::string& a, const std::string& b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diagonal = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
-
 /// " (did you mean 'x'?)" for the closest candidate within a few edits, else "; expected one of ...".
 std::string suggestion(const std::string& given, const std::vector<std::string>& candidates) {
-  std::string best;
-  size_t best_distance = std::string::npos;
-  for (const std::string& c : candidates) {
-    const size_t d = editDistance(given, c);
-    if (d < best_distance) {
-      best_distance = d;
-      best = c;
-    }
-  }
-  if (!best.empty() && best_distance <= std::max<size_t>(2, given.size() / 3))
-    return " (did you mean " + quoted(best) + "?)";
+  if (const auto best = closestName(given, candidates)) return " (did you mean " + quoted(*best) + "?)";
   if (candidates.size() > 12) return "";
   std::string all;
   for (const std::string& c : candidates) all += (all.empty() ? "" : ", ") + quoted(c);
