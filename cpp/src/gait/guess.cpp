@@ -15,9 +15,8 @@ namespace crutchgait::gait {
 namespace {
 
 constexpr int kSamples = 120;
-constexpr double kFootPenetration = 0.008;    // m: enough for the foot spheres to carry their share
-constexpr double kCrutchPenetration = 0.025;  // m: the soft axial crutch law needs a few centimetres
 constexpr double kFootLift = 0.06, kCrutchLift = 0.08;
+constexpr double kInjuredFootClearance = 0.08;  // m: the non-weight-bearing foot, well above the ground
 
 /// Position along the walking direction of a contact group with one swing window [a, b]: it stays where it
 /// landed during stance, so the pelvis passes over it mid-stance, and moves smoothly in swing.
@@ -47,36 +46,105 @@ void addIfPresent(std::vector<int>& list, int index) {
   if (index >= 0) list.push_back(index);
 }
 
+/// Penetration at which a contact at rest carries `load` [N] vertically: a flat foot with all its spheres
+/// equally deep (bisection on the sphere law), or a vertical crutch (k delta^1.5 = load). A guess whose
+/// contact-model forces match the intended weight split satisfies the GRF and dynamics constraints and
+/// leaves only small residuals; fixed penetrations gave 0.4 BW under the foot and 0.6 BW on the crutches
+/// for 1 BW to carry (initial residuals of hundreds of newtons).
+double penetrationForLoad(const ContactSet& set, const Contact& contact, double load) {
+  if (load <= 0.0) return 0.0;
+  if (contact.kind == "crutch") return std::pow(load / set.crutch.stiffness, 2.0 / 3.0);
+  auto force = [&](double depth) {
+    double total = 0.0;
+    for (const ContactSphere& sphere : contact.spheres) {
+      const Eigen::Vector3d centre(0.0, sphere.radius - depth, 0.0);
+      total += biomech::sphereContactForce<double>(set.foot, centre, Eigen::Vector3d::Zero(), sphere.radius)
+                   .normal_force;
+    }
+    return total;
+  };
+  double low = 0.0, high = 0.05;
+  if (force(low) >= load) return 0.0;
+  for (int k = 0; k < 60; ++k) {
+    const double mid = 0.5 * (low + high);
+    (force(mid) < load ? low : high) = mid;
+  }
+  return 0.5 * (low + high);
+}
+
+}  // namespace
+
+namespace {
+
+/// Share of its group's load that a contact group carries at s: 0 in swing, 1 in mid-stance, and a smooth
+/// (C1) ramp over kLoadTransfer after landing and before lift-off, so that the load passes from one group to
+/// the other during double support instead of jumping (a jump makes the guessed penetration, hence the
+/// contact velocities and forces, jump too).
+constexpr double kLoadTransfer = 0.05;  // fraction of the cycle
+
+double groupLoadWeight(const ContactSchedule& schedule, ContactGroup group, double s) {
+  if (schedule.inSwing(group, s)) return 0.0;
+  const auto& windows = schedule.swing(group);
+  double nearest = 1.0;
+  for (const Window& w : windows) {
+    const double since_landing = std::fmod(s - w.end + 2.0, 1.0);
+    const double until_lift = std::fmod(w.start - s + 2.0, 1.0);
+    nearest = std::min({nearest, since_landing, until_lift});
+  }
+  const double u = std::clamp(nearest / kLoadTransfer, 0.0, 1.0);
+  return u * u * (3.0 - 2.0 * u);
+}
+
 }  // namespace
 
 Eigen::VectorXd staticWeightSplit(const GaitProblem& g, double s) {
   const int nc = static_cast<int>(g.contacts.contacts.size());
   Eigen::VectorXd split = Eigen::VectorXd::Zero(nc);
-  const bool healthy = !g.schedule.inSwing(ContactGroup::HealthyFoot, s);
+  const double healthy = groupLoadWeight(g.schedule, ContactGroup::HealthyFoot, s);
+  const double crutches = groupLoadWeight(g.schedule, ContactGroup::Crutches, s);
   const bool injured =
       g.schedule.injured_foot_bears_weight && !g.schedule.inSwing(ContactGroup::InjuredFoot, s);
-  const bool crutches = !g.schedule.inSwing(ContactGroup::Crutches, s);
   const double w = g.system_weight;
   double injured_share = 0.0;
   if (injured) {
     const auto& wb = g.config.weight_bearing;
     injured_share = wb.mode == "bounded" ? 0.5 * (wb.injured_foot_min + wb.injured_foot_max) : 0.3;
     injured_share *= g.body_weight / w;
-    if (!healthy && !crutches) injured_share = 1.0;
   }
-  const double groups_left = (healthy ? 1.0 : 0.0) + (crutches ? 1.0 : 0.0);
-  const double rest = groups_left > 0 ? (1.0 - injured_share) / groups_left : 0.0;
+  const double groups = healthy + crutches;
+  if (groups < 1e-12) injured_share = 1.0;
+  const double rest = groups > 1e-12 ? (1.0 - injured_share) / groups : 0.0;
   for (int c = 0; c < nc; ++c) {
     const Contact& contact = g.contacts.contacts[c];
     if (contact.kind == "crutch")
-      split[c] = crutches ? 0.5 * rest * w : 0.0;
+      split[c] = 0.5 * crutches * rest * w;
     else if (contact.role == "healthy")
-      split[c] = healthy ? rest * w : 0.0;
+      split[c] = healthy * rest * w;
     else
       split[c] = injured_share * w;
   }
   return split;
 }
+
+namespace {
+
+/// The non-weight-bearing foot held clear: its spheres lifted to kInjuredFootClearance by its hip, knee and
+/// ankle (within the problem's swing-through ranges of design section 9).
+void liftInjuredFoot(const GaitProblem& g, const PointInverseKinematics& ik, Eigen::VectorXd& q,
+                     const Eigen::VectorXd& reference) {
+  const multibody::Model& m = *g.model;
+  const Contact& foot = g.contacts.contacts[g.contacts.index(
+      g.config.gait.injured_side == "right" ? "foot_r" : "foot_l")];
+  const std::string s = g.config.gait.injured_side == "right" ? "_r" : "_l";
+  std::vector<int> free;
+  for (const char* j : {"hip_flexion", "knee_angle", "ankle_angle"}) addIfPresent(free, coordinate(m, j + s));
+  std::vector<PointTarget> targets;
+  for (const ContactSphere& sphere : foot.spheres)
+    targets.push_back({sphere.point, Eigen::Vector3d(0.0, sphere.radius + kInjuredFootClearance, 0.0), {0, 1, 0}});
+  ik.solve(q, free, targets, reference, 1e-3, 80);
+}
+
+}  // namespace
 
 CycleMotion parametricMotion(const GaitProblem& g) {
   const multibody::Model& m = *g.model;
@@ -116,14 +184,16 @@ CycleMotion parametricMotion(const GaitProblem& g) {
     q[tx] = stride * s;
     std::vector<int> free;
     std::vector<PointTarget> targets;
-    for (const Contact& c : g.contacts.contacts) {
+    const Eigen::VectorXd split = staticWeightSplit(g, s);
+    for (int ci = 0; ci < static_cast<int>(g.contacts.contacts.size()); ++ci) {
+      const Contact& c = g.contacts.contacts[ci];
       if (c.role == "injured" && injured_in_air) continue;
       const Window& swing = g.schedule.swing(c.group).front();
       const bool crutch = c.kind == "crutch";
       const std::string s_ = c.side == "right" ? "_r" : "_l";
       const auto [x, lift] = groupTravel(swing, s, stride, 0.0);
       const double height_offset =
-          lift * (crutch ? kCrutchLift : kFootLift) - (crutch ? kCrutchPenetration : kFootPenetration);
+          lift * (crutch ? kCrutchLift : kFootLift) - penetrationForLoad(g.contacts, c, split[ci]);
       const int anchor = crutch ? -1 : m.pointIndex("ankle_centre" + s_);
       for (const ContactSphere& sphere : c.spheres) {
         // Feet: every sphere at its place under a flat foot whose ankle is at x; crutches: the tip at x.
@@ -143,8 +213,9 @@ CycleMotion parametricMotion(const GaitProblem& g) {
       }
     }
     ik.solve(q, free, targets, reference, 1e-4, 80);
+    if (injured_in_air) liftInjuredFoot(g, ik, q, reference);
     motion.q.row(k) = q.transpose();
-    motion.grf.row(k) = staticWeightSplit(g, s).transpose();
+    motion.grf.row(k) = split.transpose();
   }
   return motion;
 }
@@ -180,27 +251,25 @@ ocp::Guess guessFromMotion(const GaitProblem& g, const CycleMotion& motion) {
   const Eigen::MatrixXd qd = cyclicDerivative(motion.q, g.duration, advance);
   const Eigen::MatrixXd qdd = cyclicDerivative(qd, g.duration, Eigen::RowVectorXd::Zero(m.nq()));
   const Eigen::MatrixXd jerk = cyclicDerivative(qdd, g.duration, Eigen::RowVectorXd::Zero(m.nq()));
-  const Eigen::MatrixXd grf_rate =
-      cyclicDerivative(motion.grf, g.duration, Eigen::RowVectorXd::Zero(motion.grf.cols()));
 
-  // Torques by inverse dynamics with the static split applied vertically under each stance contact.
+  // Contact forces from the contact laws at the guessed kinematics (so the GRF states match them), and
+  // torques by inverse dynamics under those forces (so the dynamics constraints hold at the samples); only
+  // the residuals are left to the solver.
   const int na = static_cast<int>(g.actuated.size());
-  Eigen::MatrixXd tau(n, na);
+  const int nc = static_cast<int>(g.contacts.contacts.size());
+  Eigen::MatrixXd tau(n, na), grf(n, nc);
   multibody::Data<double> data(m);
+  ContactState<double> contact;
   for (int k = 0; k < n; ++k) {
-    std::vector<multibody::ExternalForce<double>> external;
-    for (size_t c = 0; c < g.contacts.contacts.size(); ++c) {
-      const Contact& contact = g.contacts.contacts[c];
-      const double share = motion.grf(k, static_cast<int>(c)) / static_cast<double>(contact.spheres.size());
-      for (const ContactSphere& sphere : contact.spheres)
-        external.push_back(
-            {sphere.body, sphere.location, Eigen::Vector3d(0.0, share, 0.0), Eigen::Vector3d::Zero()});
-    }
-    const Eigen::VectorXd t = multibody::inverseDynamics<double>(
-        m, data, motion.q.row(k).transpose(), qd.row(k).transpose(), qdd.row(k).transpose(), external);
+    const Eigen::VectorXd q = motion.q.row(k).transpose(), v = qd.row(k).transpose();
+    multibody::forwardKinematics<double>(m, data, q, v, Eigen::VectorXd::Zero(m.nq()));
+    evaluateContacts(m, data, g.contacts, contact);
+    for (int c = 0; c < nc; ++c) grf(k, c) = contact.resultant[c].y();
+    const Eigen::VectorXd t = multibody::inverseDynamics<double>(m, data, q, v, qdd.row(k).transpose(), contact.external);
     for (int a = 0; a < na; ++a)
       tau(k, a) = std::clamp(t[g.actuated[a]], -g.config.actuation.max_torque, g.config.actuation.max_torque);
   }
+  const Eigen::MatrixXd grf_rate = cyclicDerivative(grf, g.duration, Eigen::RowVectorXd::Zero(nc));
   const Eigen::MatrixXd tau_rate = cyclicDerivative(tau, g.duration, Eigen::RowVectorXd::Zero(na));
 
   ocp::PhaseGuess p;
@@ -234,7 +303,7 @@ ocp::Guess guessFromMotion(const GaitProblem& g, const CycleMotion& motion) {
     }
   }
   for (size_t c = 0; c < g.contacts.contacts.size(); ++c) {
-    column(g.contacts.contacts[c].name + "_fy", motion.grf, static_cast<int>(c));
+    column(g.contacts.contacts[c].name + "_fy", grf, static_cast<int>(c));
     column(g.contacts.contacts[c].name + "_fy_rate", grf_rate, static_cast<int>(c));
   }
   ocp::Guess guess;
