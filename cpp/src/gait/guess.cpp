@@ -16,7 +16,8 @@ namespace {
 
 constexpr int kSamples = 120;
 constexpr double kFootLift = 0.06, kCrutchLift = 0.08;
-constexpr double kInjuredFootClearance = 0.08;  // m: the non-weight-bearing foot, well above the ground
+constexpr double kInjuredFootClearance = 0.08;   // m: the non-weight-bearing foot, well above the ground
+constexpr double kMinStancePenetration = 0.002;  // m: a contact in stance touches the ground (a few newtons)
 
 /// Position along the walking direction of a contact group with one swing window [a, b]: it stays where it
 /// landed during stance, so the pelvis passes over it mid-stance, and moves smoothly in swing.
@@ -48,12 +49,12 @@ void addIfPresent(std::vector<int>& list, int index) {
 
 /// Penetration at which a contact at rest carries `load` [N] vertically: a flat foot with all its spheres
 /// equally deep (bisection on the sphere law), or a vertical crutch (k delta^1.5 = load). A guess whose
-/// contact-model forces match the intended weight split satisfies the GRF and dynamics constraints and
-/// leaves only small residuals; fixed penetrations gave 0.4 BW under the foot and 0.6 BW on the crutches
-/// for 1 BW to carry (initial residuals of hundreds of newtons).
+/// contact-model forces carry the weight needs no vertical residual force to stand; fixed penetrations gave
+/// 0.4 BW under the foot and 0.6 BW on the crutches for 1 BW to carry. At least kMinStancePenetration in stance.
 double penetrationForLoad(const ContactSet& set, const Contact& contact, double load) {
-  if (load <= 0.0) return 0.0;
-  if (contact.kind == "crutch") return std::pow(load / set.crutch.stiffness, 2.0 / 3.0);
+  if (load <= 0.0) return kMinStancePenetration;
+  if (contact.kind == "crutch")
+    return std::max(kMinStancePenetration, std::pow(load / set.crutch.stiffness, 2.0 / 3.0));
   auto force = [&](double depth) {
     double total = 0.0;
     for (const ContactSphere& sphere : contact.spheres) {
@@ -64,7 +65,7 @@ double penetrationForLoad(const ContactSet& set, const Contact& contact, double 
     return total;
   };
   double low = 0.0, high = 0.05;
-  if (force(low) >= load) return 0.0;
+  if (force(kMinStancePenetration) >= load) return kMinStancePenetration;
   for (int k = 0; k < 60; ++k) {
     const double mid = 0.5 * (low + high);
     (force(mid) < load ? low : high) = mid;
@@ -133,14 +134,15 @@ namespace {
 void liftInjuredFoot(const GaitProblem& g, const PointInverseKinematics& ik, Eigen::VectorXd& q,
                      const Eigen::VectorXd& reference) {
   const multibody::Model& m = *g.model;
-  const Contact& foot = g.contacts.contacts[g.contacts.index(
-      g.config.gait.injured_side == "right" ? "foot_r" : "foot_l")];
+  const Contact& foot =
+      g.contacts.contacts[g.contacts.index(g.config.gait.injured_side == "right" ? "foot_r" : "foot_l")];
   const std::string s = g.config.gait.injured_side == "right" ? "_r" : "_l";
   std::vector<int> free;
   for (const char* j : {"hip_flexion", "knee_angle", "ankle_angle"}) addIfPresent(free, coordinate(m, j + s));
   std::vector<PointTarget> targets;
   for (const ContactSphere& sphere : foot.spheres)
-    targets.push_back({sphere.point, Eigen::Vector3d(0.0, sphere.radius + kInjuredFootClearance, 0.0), {0, 1, 0}});
+    targets.push_back(
+        {sphere.point, Eigen::Vector3d(0.0, sphere.radius + kInjuredFootClearance, 0.0), {0, 1, 0}});
   ik.solve(q, free, targets, reference, 1e-3, 80);
 }
 
@@ -257,7 +259,8 @@ ocp::Guess guessFromMotion(const GaitProblem& g, const CycleMotion& motion) {
   // the residuals are left to the solver.
   const int na = static_cast<int>(g.actuated.size());
   const int nc = static_cast<int>(g.contacts.contacts.size());
-  Eigen::MatrixXd tau(n, na), grf(n, nc);
+  const int nr = static_cast<int>(g.root.size());
+  Eigen::MatrixXd tau(n, na), grf(n, nc), residual(n, nr);
   multibody::Data<double> data(m);
   ContactState<double> contact;
   for (int k = 0; k < n; ++k) {
@@ -265,9 +268,11 @@ ocp::Guess guessFromMotion(const GaitProblem& g, const CycleMotion& motion) {
     multibody::forwardKinematics<double>(m, data, q, v, Eigen::VectorXd::Zero(m.nq()));
     evaluateContacts(m, data, g.contacts, contact);
     for (int c = 0; c < nc; ++c) grf(k, c) = contact.resultant[c].y();
-    const Eigen::VectorXd t = multibody::inverseDynamics<double>(m, data, q, v, qdd.row(k).transpose(), contact.external);
+    const Eigen::VectorXd t =
+        multibody::inverseDynamics<double>(m, data, q, v, qdd.row(k).transpose(), contact.external);
     for (int a = 0; a < na; ++a)
       tau(k, a) = std::clamp(t[g.actuated[a]], -g.config.actuation.max_torque, g.config.actuation.max_torque);
+    for (int r = 0; r < nr; ++r) residual(k, r) = t[g.root[r]];
   }
   const Eigen::MatrixXd grf_rate = cyclicDerivative(grf, g.duration, Eigen::RowVectorXd::Zero(nc));
   const Eigen::MatrixXd tau_rate = cyclicDerivative(tau, g.duration, Eigen::RowVectorXd::Zero(na));
@@ -302,6 +307,8 @@ ocp::Guess guessFromMotion(const GaitProblem& g, const CycleMotion& motion) {
       p.columns[name + "_activation_neg"] = neg;
     }
   }
+  // The residual controls at the guess's own inverse dynamics (Ipopt moves them inside their bounds).
+  for (int r = 0; r < nr; ++r) column(coords[g.root[r]].name + "_residual", residual, r);
   for (size_t c = 0; c < g.contacts.contacts.size(); ++c) {
     column(g.contacts.contacts[c].name + "_fy", grf, static_cast<int>(c));
     column(g.contacts.contacts[c].name + "_fy_rate", grf_rate, static_cast<int>(c));

@@ -49,6 +49,11 @@ void injuredLegBounds(const std::string& coordinate, const GaitConfig& config, B
   if (coordinate == "knee_angle" + s) b = {-90 * kDeg, -30 * kDeg};
 }
 
+double residualBound(const multibody::Coordinate& c, const GaitConfig& config) {
+  return c.type == MotionType::Translation ? config.actuation.residual_force_bound
+                                           : config.actuation.residual_moment_bound;
+}
+
 double speedMagnitude(const multibody::Coordinate& c) {
   return c.type == MotionType::Rotation ? 3.0 : 1.0;
 }
@@ -107,7 +112,7 @@ transcription::Mesh scheduleMesh(const ContactSchedule& schedule, int intervals,
 
 namespace {
 
-VariableLayout layoutFor(const std::string& actuation, int nq, int actuated, int contacts) {
+VariableLayout layoutFor(const std::string& actuation, int nq, int actuated, int contacts, int root) {
   VariableLayout l;
   l.nq = nq;
   int s = 0, u = 0;
@@ -128,6 +133,7 @@ VariableLayout layoutFor(const std::string& actuation, int nq, int actuated, int
   }
   l.grf_state = s, s += contacts;
   l.grf_rate = u, u += contacts;
+  l.residual = u, u += root;
   l.states = s;
   l.controls = u;
   return l;
@@ -204,6 +210,11 @@ void declareVariables(GaitProblem& g, ocp::Phase& phase) {
   for (const Contact& c : g.contacts.contacts) {
     phase.addControl(c.name + "_fy_rate", {-200.0 * g.body_weight, 200.0 * g.body_weight});
     mag[c.name + "_fy_rate"] = 10.0 * g.body_weight;
+  }
+  for (int i : g.root) {
+    const double bound = residualBound(coords[i], g.config);
+    phase.addControl(coords[i].name + "_residual", {-bound, bound});
+    mag[coords[i].name + "_residual"] = std::max(bound, 1.0);
   }
 }
 
@@ -285,11 +296,13 @@ PathLayout declarePathConstraints(GaitProblem& g, ocp::Phase& phase) {
     mag["dynamics_" + coords[i].name] = g.torque_scale;
   }
   p.residuals = static_cast<int>(phase.pathConstraints().size());
+  // tau_ID(root) = residual control: the residual penalty is then a convex function of the controls, and
+  // the stiff dependence of tau_ID on the contact penetration sits in a constraint. Penalizing tau_ID(root)
+  // directly, (r/5)^2 with dr/dy ~ 3e4 N/m, made Ipopt regularize every iteration and creep (300 iterations
+  // without convergence at 20 intervals; see the commit message).
   for (int i : g.root) {
-    const double bound = coords[i].type == MotionType::Translation ? g.config.actuation.residual_force_bound
-                                                                   : g.config.actuation.residual_moment_bound;
-    phase.declarePathConstraint("residual_" + coords[i].name, {-bound, bound});
-    mag["residual_" + coords[i].name] = std::max(bound, 1.0);
+    phase.declarePathConstraint("residual_" + coords[i].name, Bounds::fixed(0.0));
+    mag["residual_" + coords[i].name] = std::max(residualBound(coords[i], g.config), 1.0);
   }
   p.grf = static_cast<int>(phase.pathConstraints().size());
   for (const Contact& c : g.contacts.contacts) {
@@ -424,11 +437,9 @@ void addGaitNodeFunction(GaitProblem& g, ocp::Phase& phase, const PathLayout& p,
     AD residuals(0);
     for (size_t k = 0; k < g.root.size(); ++k) {
       const int i = g.root[k];
-      out.path[p.residuals + static_cast<int>(k)] = n.tau_id[i];
-      const double bound = model.coordinates()[i].type == MotionType::Translation
-                               ? g.config.actuation.residual_force_bound
-                               : g.config.actuation.residual_moment_bound;
-      const AD r = n.tau_id[i] / std::max(bound, 1e-3);
+      const AD control = in.u[l.residual + static_cast<int>(k)];
+      out.path[p.residuals + static_cast<int>(k)] = n.tau_id[i] - control;
+      const AD r = control / std::max(residualBound(model.coordinates()[i], g.config), 1e-3);
       residuals += r * r;
     }
     AD grf_rate(0);
@@ -608,7 +619,7 @@ std::unique_ptr<GaitProblem> buildGaitProblem(const GaitConfig& config, const st
   g.torque_scale = 0.1 * g.body_weight;  // BW x 0.1 m: about 60 N m for 60 kg
   for (int i = 0; i < model.nq(); ++i) (isRoot(model.coordinates()[i]) ? g.root : g.actuated).push_back(i);
   g.layout = layoutFor(config.actuation.type, model.nq(), static_cast<int>(g.actuated.size()),
-                       static_cast<int>(g.contacts.contacts.size()));
+                       static_cast<int>(g.contacts.contacts.size()), static_cast<int>(g.root.size()));
   if (config.actuation.type == "mtg") g.mtg = mtgPairsFor(g, base_dir);
 
   ocp::Phase& phase = g.ocp.addPhase("cycle");

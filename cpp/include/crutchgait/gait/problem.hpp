@@ -24,6 +24,9 @@ struct VariableLayout {
   int q = 0, qd = 0, qdd_state = -1, tau_state = -1, grf_state = -1;      ///< states
   int qdd_control = -1, jerk = -1, tau_rate = -1, tau_control = -1;       ///< controls
   int activation_positive = -1, activation_negative = -1, grf_rate = -1;  ///< controls
+  /// Residual actuators of the root coordinates (controls, tied to the root's inverse dynamics by equality
+  /// constraints, so that their penalty is convex in its own variables).
+  int residual = -1;
   int states = 0, controls = 0;
 };
 
