@@ -66,7 +66,7 @@ struct ObjectiveConfig {
   double jerk = 0.0;            ///< jerk^2 (torque_jerk) / torque rate^2 (torque_tau)
   double accelerations = 1e-3;  ///< qddot^2
   double residuals = 1.0;       ///< residual actuators^2
-  double grf_rate = 1e-6;       ///< rate of the vertical contact forces^2, against impact spikes
+  double grf_rate = 1e-3;       ///< rate of the vertical contact forces^2, against impact spikes
 };
 
 struct GuessConfig {
