@@ -49,7 +49,9 @@ export PATH="$venv/bin:$PATH"
 case "$job" in
   build) ;;
   demo)
-    crutchgait demo -o "$root/results/demo" "$@"
+    # The models, then the default crutch-gait simulation with its plots, animation and OpenSim files.
+    crutchgait demo -o "$root/results/demo"
+    crutchgait solve "$root/examples/swing_through_2d.toml" -o "$root/results/swing_through_2d" --overwrite "$@"
     ;;
   test)
     echo "== C++ tests (ctest)"

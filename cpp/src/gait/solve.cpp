@@ -34,8 +34,12 @@ namespace {
 /// Values of one phase solution at the state nodes: states directly, controls from their interval
 /// polynomials (the final node extrapolates the last interval).
 Eigen::MatrixXd controlsAtStateNodes(const nlp::PhaseSolution& p) {
+  // Node k < M is collocation point k (its own control values: at an interval start, the previous
+  // interval's polynomial would give an extrapolated value instead); the final node extrapolates.
   Eigen::MatrixXd u(p.time.size(), p.control_names.size());
-  for (int k = 0; k < p.time.size(); ++k) u.row(k) = p.controlAt(p.time[k]).transpose();
+  const Eigen::Index m = p.controls.rows();
+  u.topRows(m) = p.controls;
+  u.row(p.time.size() - 1) = p.controlAt(p.time[p.time.size() - 1]).transpose();
   return u;
 }
 

@@ -81,7 +81,9 @@ void evaluateContacts(const multibody::Model& model, const multibody::Data<S>& d
         // The axial law acts at the bottom of the rubber tip.
         const Vector3<S> down = Vector3<S>(S(0), S(-sphere.radius), S(0));
         const Vector3<S> bottom = centre + down;
-        const Vector3<S> axis_point = multibody::pointPosition<S>(model, data, contact.axis_point);
+        // Penetration from the bottom of the tip, direction along the crutch axis (tip centre -> axis point):
+        // shifting the axis point by the same offset keeps the law's direction on the shaft.
+        const Vector3<S> axis_point = multibody::pointPosition<S>(model, data, contact.axis_point) + down;
         const auto f =
             biomech::crutchContactForce<S>(set.crutch, bottom, velocity + omega.cross(down), axis_point);
         force = f.force;

@@ -1,0 +1,159 @@
+// The crutch-gait problem: schedule and mesh, the contact set, the parametric guess against the schedule,
+// exact derivatives of the whole transcribed problem against finite differences, and a short solve that
+// still returns a complete result.
+#include <doctest/doctest.h>
+
+#include <set>
+
+#include "crutchgait/gait/guess.hpp"
+#include "crutchgait/gait/problem.hpp"
+#include "crutchgait/gait/solve.hpp"
+#include "crutchgait/io/config_file.hpp"
+#include "crutchgait/multibody.hpp"
+#include "crutchgait/nlp/derivative_check.hpp"
+#include "crutchgait/transcription/transcription.hpp"
+
+using namespace crutchgait;
+using gait::GaitConfig;
+
+namespace {
+
+GaitConfig config(const std::string& text) { return io::parseConfigToml(text, "test.toml"); }
+
+/// The central half of a swing window.
+bool midSwing(const std::vector<gait::Window>& windows, double s) {
+  for (const gait::Window& w : windows) {
+    const double u = (s - w.start) / (w.end - w.start);
+    if (u > 0.25 && u < 0.75) return true;
+  }
+  return false;
+}
+
+/// The central half of the stance between two swings (the stance wraps around the cycle's end).
+bool midStance(const std::vector<gait::Window>& windows, double s) {
+  for (const gait::Window& w : windows) {
+    const double length = 1.0 - (w.end - w.start);
+    const double u = std::fmod(s - w.end + 1.0, 1.0) / length;
+    if (length > 0.0 && u > 0.25 && u < 0.75) return true;
+  }
+  return false;
+}
+
+bool isBreak(const transcription::Mesh& mesh, double s) {
+  for (double b : mesh.breaks)
+    if (std::abs(b - s) < 1e-12) return true;
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("every schedule edge is a mesh break and the intervals add up") {
+  for (const char* pattern : {"swing-through", "three-point"}) {
+    const gait::ContactSchedule schedule = gait::scheduleFor(pattern);
+    const transcription::Mesh mesh = gait::scheduleMesh(schedule, 50, 3);
+    CHECK(mesh.intervals() == 50);
+    for (double e : schedule.edges()) CHECK(isBreak(mesh, e));
+  }
+  CHECK_THROWS_WITH(gait::scheduleMesh(gait::scheduleFor("three-point"), 3, 3),
+                    "mesh.intervals: 3 is fewer than the 5 segments of the 'three-point' contact schedule");
+}
+
+TEST_CASE("the static weight split carries the whole system weight at every instant") {
+  for (const char* pattern : {"swing-through", "three-point"}) {
+    const auto problem = gait::buildGaitProblem(config(std::string("[gait]\npattern = \"") + pattern +
+                                                       "\"\n[mesh]\nintervals = 10\n"));
+    for (double s = 0.0; s <= 1.0; s += 0.01)
+      CHECK(gait::staticWeightSplit(*problem, s).sum() == doctest::Approx(problem->system_weight).epsilon(1e-12));
+  }
+}
+
+TEST_CASE("the parametric guess follows the contact schedule") {
+  for (const char* pattern : {"swing-through", "three-point"}) {
+    CAPTURE(pattern);
+    const auto g = gait::buildGaitProblem(config(std::string("[gait]\npattern = \"") + pattern +
+                                                 "\"\n[mesh]\nintervals = 10\n"));
+    const gait::CycleMotion motion = gait::parametricMotion(*g);
+    const multibody::Model& m = *g->model;
+    multibody::Data<double> data(m);
+    for (int k = 0; k < motion.s.size(); ++k) {
+      multibody::forwardKinematics<double>(m, data, motion.q.row(k).transpose());
+      for (const gait::Contact& c : g->contacts.contacts) {
+        const bool swing = g->schedule.inSwing(c.group, motion.s[k]);
+        double lowest = 1e9;
+        for (const gait::ContactSphere& sphere : c.spheres) {
+          const double bottom = multibody::pointPosition<double>(m, data, sphere.point).y() - sphere.radius;
+          lowest = std::min(lowest, bottom);
+          CHECK(bottom > -0.05);  // never more than centimetres into the ground
+        }
+        if (c.role == "injured" && !g->schedule.injured_foot_bears_weight)
+          CHECK(lowest > 0.02);  // the non-weight-bearing foot stays well clear of the ground
+        else if (swing && midSwing(g->schedule.swing(c.group), motion.s[k]))
+          CHECK(lowest > 0.015);  // mid-swing the contact clears the ground (lift-off and landing are ramps)
+        else if (!swing && midStance(g->schedule.swing(c.group), motion.s[k]))
+          CHECK(lowest < 1e-9);  // mid-stance the contact is on the ground (at lift-off the leg may not reach)
+      }
+    }
+    // One cycle later everything is where it started, one stride ahead.
+    const int tx = m.coordinateIndex("pelvis_tx");
+    const Eigen::RowVectorXd first = motion.q.row(0), last = motion.q.row(motion.q.rows() - 1);
+    CHECK(last[tx] - first[tx] == doctest::Approx(g->config.gait.stride));
+    for (int i = 0; i < m.nq(); ++i)
+      if (i != tx) CHECK(last[i] == doctest::Approx(first[i]).epsilon(1e-6).scale(1.0));
+  }
+}
+
+TEST_CASE("every configuration builds: variables and constraints are named and counted") {
+  for (const char* dimension : {"2d", "2.5d", "3d"})
+    for (const char* actuation : {"torque_tau", "torque_jerk", "mtg"})
+      for (const char* pattern : {"swing-through", "three-point"}) {
+        CAPTURE(dimension);
+        CAPTURE(actuation);
+        CAPTURE(pattern);
+        const auto g = gait::buildGaitProblem(
+            config(std::string("[model]\ndimension = \"") + dimension + "\"\n[actuation]\ntype = \"" + actuation +
+                   "\"\n[gait]\npattern = \"" + pattern + "\"\n[mesh]\nintervals = 8\n"));
+        const ocp::Phase& phase = g->ocp.phase(0);
+        CHECK(static_cast<int>(phase.states().size()) == g->layout.states);
+        CHECK(static_cast<int>(phase.controls().size()) == g->layout.controls);
+        std::set<std::string> names;
+        for (const auto& v : phase.states()) names.insert(v.name);
+        for (const auto& v : phase.controls()) names.insert(v.name);
+        CHECK(names.size() == phase.states().size() + phase.controls().size());
+        CHECK(g->actuated.size() + g->root.size() == static_cast<size_t>(g->model->nq()));
+        CHECK(phase.pathConstraintIndex("dynamics_knee_angle_r") >= 0);
+        CHECK(phase.pathConstraintIndex("residual_pelvis_ty") >= 0);
+      }
+}
+
+TEST_CASE("exact derivatives of the transcribed gait problem agree with finite differences") {
+  for (const char* actuation : {"torque_tau", "mtg"}) {
+    CAPTURE(actuation);
+    const auto g = gait::buildGaitProblem(config(std::string("[actuation]\ntype = \"") + actuation +
+                                                 "\"\n[mesh]\nintervals = 5\ndegree = 2\n"));
+    transcription::TranscriptionOptions options;
+    options.scaling = g->scaling;
+    transcription::Transcription nlp(g->ocp, {g->mesh}, g->guess, options);
+    nlp::DerivativeCheckOptions check;
+    check.tolerance = 2e-4;
+    const nlp::DerivativeCheckReport report = nlp::checkDerivatives(nlp, {}, check);
+    INFO(report.format());
+    CHECK(report.passed());
+    CHECK(report.checked_entries > 1000);
+  }
+}
+
+TEST_CASE("a solve stopped early still returns a complete, named result") {
+  const GaitConfig c = config("[mesh]\nintervals = 6\n[solver]\nmax_iterations = 3\n");
+  const gait::GaitResult r = gait::solveGait(c);
+  CHECK(r.ocp.status_text == "maximum iterations");
+  CHECK_FALSE(r.success());
+  CHECK(r.ocp.iterations == 3);
+  CHECK(r.ocp.nlp.history.size() == 4);  // iteration 0 and three more
+  CHECK(r.time.size() == r.coordinates.values.rows());
+  CHECK(r.coordinates.column("knee_angle_r") >= 0);
+  CHECK(r.contacts.size() == 4);
+  CHECK(r.body_weight_n == doctest::Approx(60.0 * 9.80665));
+  CHECK(r.system_weight_n == doctest::Approx(61.0 * 9.80665));
+  CHECK(r.time[r.time.size() - 1] == doctest::Approx(c.gait.stride / c.gait.speed));
+  CHECK(r.versions.at("ipopt") == "3.11.9");
+}
