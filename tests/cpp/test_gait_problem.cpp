@@ -18,7 +18,9 @@ using gait::GaitConfig;
 
 namespace {
 
-GaitConfig config(const std::string& text) { return io::parseConfigToml(text, "test.toml"); }
+GaitConfig config(const std::string& text) {
+  return io::parseConfigToml(text, "test.toml");
+}
 
 /// The central half of a swing window.
 bool midSwing(const std::vector<gait::Window>& windows, double s) {
@@ -60,18 +62,19 @@ TEST_CASE("every schedule edge is a mesh break and the intervals add up") {
 
 TEST_CASE("the static weight split carries the whole system weight at every instant") {
   for (const char* pattern : {"swing-through", "three-point"}) {
-    const auto problem = gait::buildGaitProblem(config(std::string("[gait]\npattern = \"") + pattern +
-                                                       "\"\n[mesh]\nintervals = 10\n"));
+    const auto problem = gait::buildGaitProblem(
+        config(std::string("[gait]\npattern = \"") + pattern + "\"\n[mesh]\nintervals = 10\n"));
     for (double s = 0.0; s <= 1.0; s += 0.01)
-      CHECK(gait::staticWeightSplit(*problem, s).sum() == doctest::Approx(problem->system_weight).epsilon(1e-12));
+      CHECK(gait::staticWeightSplit(*problem, s).sum() ==
+            doctest::Approx(problem->system_weight).epsilon(1e-12));
   }
 }
 
 TEST_CASE("the parametric guess follows the contact schedule") {
   for (const char* pattern : {"swing-through", "three-point"}) {
     CAPTURE(pattern);
-    const auto g = gait::buildGaitProblem(config(std::string("[gait]\npattern = \"") + pattern +
-                                                 "\"\n[mesh]\nintervals = 10\n"));
+    const auto g = gait::buildGaitProblem(
+        config(std::string("[gait]\npattern = \"") + pattern + "\"\n[mesh]\nintervals = 10\n"));
     const gait::CycleMotion motion = gait::parametricMotion(*g);
     const multibody::Model& m = *g->model;
     multibody::Data<double> data(m);
@@ -90,7 +93,8 @@ TEST_CASE("the parametric guess follows the contact schedule") {
         else if (swing && midSwing(g->schedule.swing(c.group), motion.s[k]))
           CHECK(lowest > 0.015);  // mid-swing the contact clears the ground (lift-off and landing are ramps)
         else if (!swing && midStance(g->schedule.swing(c.group), motion.s[k]))
-          CHECK(lowest < 1e-9);  // mid-stance the contact is on the ground (at lift-off the leg may not reach)
+          CHECK(lowest <
+                1e-9);  // mid-stance the contact is on the ground (at lift-off the leg may not reach)
       }
     }
     // One cycle later everything is where it started, one stride ahead.
@@ -110,8 +114,8 @@ TEST_CASE("every configuration builds: variables and constraints are named and c
         CAPTURE(actuation);
         CAPTURE(pattern);
         const auto g = gait::buildGaitProblem(
-            config(std::string("[model]\ndimension = \"") + dimension + "\"\n[actuation]\ntype = \"" + actuation +
-                   "\"\n[gait]\npattern = \"" + pattern + "\"\n[mesh]\nintervals = 8\n"));
+            config(std::string("[model]\ndimension = \"") + dimension + "\"\n[actuation]\ntype = \"" +
+                   actuation + "\"\n[gait]\npattern = \"" + pattern + "\"\n[mesh]\nintervals = 8\n"));
         const ocp::Phase& phase = g->ocp.phase(0);
         CHECK(static_cast<int>(phase.states().size()) == g->layout.states);
         CHECK(static_cast<int>(phase.controls().size()) == g->layout.controls);
@@ -123,6 +127,13 @@ TEST_CASE("every configuration builds: variables and constraints are named and c
         CHECK(phase.pathConstraintIndex("dynamics_knee_angle_r") >= 0);
         CHECK(phase.pathConstraintIndex("residual_pelvis_ty") >= 0);
       }
+}
+
+TEST_CASE("an option that is not implemented is an error, not a silent fallback") {
+  CHECK_THROWS_WITH(
+      gait::buildGaitProblem(config("[contact]\ngrf = \"controls\"\n")),
+      "contact.grf: 'controls' (GRF as controls with matching constraints) is not implemented yet; "
+      "use 'model'");
 }
 
 TEST_CASE("exact derivatives of the transcribed gait problem agree with finite differences") {

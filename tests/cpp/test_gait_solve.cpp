@@ -61,9 +61,10 @@ TEST_CASE("2D swing-through, ideal torques, 20 intervals: optimal, and physicall
     for (const auto& c : r.contacts) {
       if (c.kind != "crutch") continue;
       const std::string s = c.side == "right" ? "_r" : "_l";
-      const Eigen::Vector3d axis = (multibody::pointPosition<double>(model, data, model.pointIndex("crutch_axis" + s)) -
-                                    multibody::pointPosition<double>(model, data, model.pointIndex("crutch_tip" + s)))
-                                       .normalized();
+      const Eigen::Vector3d axis =
+          (multibody::pointPosition<double>(model, data, model.pointIndex("crutch_axis" + s)) -
+           multibody::pointPosition<double>(model, data, model.pointIndex("crutch_tip" + s)))
+              .normalized();
       const Eigen::Vector3d f = c.force.row(k).transpose();
       CHECK(f.cross(axis).norm() <= 1e-6 * (1.0 + f.norm()));
       CHECK(f.dot(axis) >= -1e-6);

@@ -602,6 +602,10 @@ std::vector<biomech::MtgPair> mtgPairsFor(const GaitProblem& g, const std::strin
 }  // namespace
 
 std::unique_ptr<GaitProblem> buildGaitProblem(const GaitConfig& config, const std::string& base_dir) {
+  if (config.contact.grf != "model")
+    throw std::invalid_argument(
+        "contact.grf: '" + config.contact.grf +
+        "' (GRF as controls with matching constraints) is not implemented yet; use 'model'");
   auto owned = std::make_unique<GaitProblem>();
   GaitProblem& g = *owned;
   g.config = config;
