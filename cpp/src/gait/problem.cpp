@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 
 #include "crutchgait/biomech/human_model.hpp"
@@ -62,6 +63,7 @@ double speedMagnitude(const multibody::Coordinate& c) {
 struct NodeDynamics {
   Eigen::Matrix<AD, Eigen::Dynamic, 1> q, qd, qdd, tau_id;
   ContactState<AD> contact;
+  std::optional<multibody::Data<AD>> data;  ///< link poses at q, for the other point constraints
 };
 
 }  // namespace
@@ -226,7 +228,7 @@ void evaluateNode(const GaitProblem& g, const ocp::NodeInput<AD>& in, NodeDynami
   n.qd = in.x.segment(l.qd, l.nq);
   n.qdd = l.qdd_state >= 0 ? Eigen::Matrix<AD, Eigen::Dynamic, 1>(in.x.segment(l.qdd_state, l.nq))
                            : Eigen::Matrix<AD, Eigen::Dynamic, 1>(in.u.segment(l.qdd_control, l.nq));
-  multibody::Data<AD> data(model);
+  multibody::Data<AD>& data = n.data.emplace(model);
   const Eigen::Matrix<AD, Eigen::Dynamic, 1> zero = Eigen::Matrix<AD, Eigen::Dynamic, 1>::Zero(l.nq);
   multibody::forwardKinematics<AD>(model, data, n.q, n.qd, zero);
   evaluateContacts(model, data, g.contacts, n.contact);
@@ -479,8 +481,7 @@ void addGaitNodeFunction(GaitProblem& g, ocp::Phase& phase, const PathLayout& p,
       out.path[p.lateral + 1] = pelvis_z - tl.z();
     }
     if (p.follow >= 0) {
-      multibody::Data<AD> data(model);
-      multibody::forwardKinematics<AD>(model, data, n.q);
+      const multibody::Data<AD>& data = *n.data;  // poses at q, from evaluateNode: no third kinematics pass
       const std::string s = g.config.gait.injured_side == "right" ? "_r" : "_l";
       const AD ankle_x = multibody::pointPosition<AD>(model, data, model.pointIndex("ankle_centre" + s)).x();
       for (int k = 0; k < 2; ++k) {
