@@ -79,11 +79,14 @@ OsimJoint mapJoint(const JointSpec& joint) {
   for (auto s = steps.begin(); s != first; ++s) out.parent_offset = out.parent_offset * lockedStepPose(*s);
   Pose trailing;
   for (auto s = last + 1; s != steps.end(); ++s) trailing = trailing * lockedStepPose(*s);
-  // OpenSim's moving frame is the one before the trailing steps; its pose in the child body follows.
-  out.child_offset = out.child_offset * trailing.inverse();
 
+  // Locked rotations between the driven steps are moved behind the last driven rotation: a rotation L
+  // followed by R(angle, n) equals R(angle, L n) followed by L, so every later axis turns by the locked
+  // rotations met so far. They must not stay as Constant rotation axes: Simbody's FunctionBased mobilizer
+  // (OpenSim's CustomJoint) leaves constant angles out of its velocity Jacobian, so OpenSim's velocities and
+  // dynamics would disagree with its own positions.
   const std::string where = "OpenSim export: joint '" + joint.name + "': ";
-  Mat3 constant_rotation = Mat3::Identity();  // locked rotations met before the first driven rotation
+  Mat3 locked_rotation = Mat3::Identity();  // product of the locked rotations met so far
   bool rotating = false;
   for (auto s = first; s != last + 1; ++s) {
     const Vec3 axis = s->axis.normalized();
@@ -93,16 +96,18 @@ OsimJoint mapJoint(const JointSpec& joint) {
         throw ExportError(where + "step " + std::to_string(index) +
                           " translates after a coordinate-driven rotation; OpenSim's CustomJoint applies all "
                           "rotations after the translations, so this sequence has no equivalent");
-      out.translations.push_back(TransformAxis{constant_rotation * axis, s->coordinate, s->value});
+      out.translations.push_back(TransformAxis{locked_rotation * axis, s->coordinate, s->value});
+    } else if (driven(*s)) {
+      rotating = true;
+      out.rotations.push_back(TransformAxis{locked_rotation * axis, s->coordinate, 0.0});
     } else {
-      if (driven(*s))
-        rotating = true;
-      else if (!rotating)
-        constant_rotation = constant_rotation * Eigen::AngleAxisd(s->value, axis).toRotationMatrix();
-      out.rotations.push_back(TransformAxis{axis, s->coordinate, s->value});
+      locked_rotation = locked_rotation * Eigen::AngleAxisd(s->value, axis).toRotationMatrix();
     }
     if (driven(*s)) out.coordinates.push_back(&*s);
   }
+  // OpenSim's moving frame is the one before the moved locked rotations and the trailing steps; its pose in
+  // the child body follows.
+  out.child_offset = out.child_offset * (Pose{locked_rotation, Vec3::Zero()} * trailing).inverse();
   if (out.rotations.size() > 3 || out.translations.size() > 3)
     throw ExportError(where + "needs " + std::to_string(out.rotations.size()) + " rotations and " +
                       std::to_string(out.translations.size()) +

@@ -1,0 +1,368 @@
+"""Independent verification with OpenSim's own readers (the PyPI package `opensim`, test-only).
+
+Two real (coarse, few-iteration) solves leave result folders: a 2D swing-through with ideal torques and a
+3D three-point gait with muscle torque generators (which adds activations and MTG components). Then:
+
+- every .sto/.mot of the folder parses with OpenSim's TimeSeriesTable and Storage readers, with the same
+  column labels and the same values that crutchgait.load_result gives;
+- OpenSim's ExternalLoads, read from external_loads.xml, finds every GRF column of grf.mot by the
+  external-loads naming and gives back the same force, point and torque per contact;
+- the exported model.osim loads with opensim.Model and initSystem(); with the .mot applied through
+  OpenSim's own degree conversion, body origins, orientations, markers and the centre of mass in ground
+  match our forward kinematics to 1e-9 at sample frames;
+- the exporter's mapping of joint step sequences onto CustomJoints (locked steps before, between and after
+  the driven ones, offsets with rotations) holds in OpenSim for positions, velocities and kinetic energy at
+  random states, for a purpose-made model file and for the reference models. (Velocities catch what
+  positions cannot: Simbody's FunctionBased mobilizer leaves Constant rotation angles out of its velocity
+  Jacobian, so the exporter must not write locked rotations between driven ones as Constant axes.)
+"""
+
+from __future__ import annotations
+
+import crutchgait
+import numpy as np
+import pytest
+from crutchgait import _core
+from crutchgait.results import read_storage
+
+osim = pytest.importorskip("opensim")  # CI installs it (scripts/requirements.txt); a convenience for dev
+
+osim.Logger.setLevelString("warn")
+
+POSITION_TOLERANCE = 1e-9  # m
+SAMPLE_FRAMES = 5
+
+CASES = {
+    "2d_swing_through_torque": "[mesh]\nintervals = 6\n[solver]\nmax_iterations = 3\n",
+    "3d_three_point_mtg": (
+        '[model]\ndimension = "3d"\n[gait]\npattern = "three-point"\n[actuation]\ntype = "mtg"\n'
+        "[mesh]\nintervals = 6\n[solver]\nmax_iterations = 2\n"
+    ),
+}
+
+
+@pytest.fixture(scope="module", params=sorted(CASES))
+def folder(request, tmp_path_factory):
+    out = tmp_path_factory.mktemp(request.param) / "run"
+    crutchgait.solve(CASES[request.param], out, progress=False, plots=False, animation=False)
+    return out
+
+
+def _expected_columns(folder) -> dict[str, dict[str, np.ndarray]]:
+    """Per storage file: column name -> values (SI, as crutchgait.load_result reads them)."""
+    r = crutchgait.load_result(folder)
+    torques = {f"{n}_id": v for n, v in r.torques_id.items()}
+    torques |= {f"{n}_actuator": v for n, v in r.torques_actuator.items()}
+    torques |= {f"{n}_residual": v for n, v in r.residuals.items()}
+    grf = {}
+    for contact, g in r.grf.items():
+        for key, prefix in (("force", "_force_v"), ("point", "_force_p"), ("torque", "_torque_")):
+            grf |= {f"{contact}{prefix}{axis}": g[key][:, a] for a, axis in enumerate("xyz")}
+    expected = {
+        "coordinates.mot": r.coordinates,
+        "speeds.sto": r.speeds,
+        "accelerations.sto": r.accelerations,
+        "torques.sto": torques,
+        "grf.mot": grf,
+        "activations.sto": r.activations,
+        "mtg_components.sto": r.mtg_components,
+    }
+    # The OCP's own variables are not part of the Result object: compare with the plain reader.
+    for stem in ("states.sto", "controls.sto"):
+        _, columns, data = read_storage(folder / stem)
+        expected[stem] = {name: data[:, i] for i, name in enumerate(columns) if i > 0}
+    return {file: columns for file, columns in expected.items() if columns}
+
+
+def _rotational(model) -> set[str]:
+    cs = model.getCoordinateSet()
+    return {
+        cs.get(i).getName()
+        for i in range(cs.getSize())
+        if cs.get(i).getMotionType() == osim.Coordinate.Rotational
+    }
+
+
+def _labels(storage) -> list[str]:
+    labels = storage.getColumnLabels()
+    return [labels.get(i) for i in range(labels.getSize())]
+
+
+def _row(storage, k: int) -> np.ndarray:
+    data = storage.getStateVector(k).getData()
+    return np.array([data.get(i) for i in range(data.getSize())])
+
+
+def _matrix(m) -> np.ndarray:
+    return np.array([[m.get(i, j) for j in range(3)] for i in range(3)])
+
+
+def test_every_storage_file_reads_in_opensim_with_our_labels_and_values(folder):
+    expected = _expected_columns(folder)
+    files = sorted(p.name for p in folder.iterdir() if p.suffix in (".sto", ".mot"))
+    assert files == sorted(expected), "a storage file of the folder is not covered by this test"
+    rotational = _rotational(osim.Model(str(folder / "model.osim")))
+    time = crutchgait.load_result(folder).time
+    for file in files:
+        table = osim.TimeSeriesTable(str(folder / file))
+        header, columns, _ = read_storage(folder / file)
+        labels = list(table.getColumnLabels())
+        assert labels == list(expected[file]) == columns[1:], file
+        assert table.getTableMetaDataAsString("inDegrees") == header["inDegrees"]
+        assert table.getTableMetaDataAsString("status") == header["status"]
+        in_degrees = header["inDegrees"] == "yes"
+        assert in_degrees == (file == "coordinates.mot")
+        values = table.getMatrix().to_numpy()
+        table_time = np.asarray(table.getIndependentColumn())
+        if file != "controls.sto":  # controls are at the collocation points, the rest at the state nodes
+            np.testing.assert_array_equal(table_time, time, err_msg=file)
+        for j, name in enumerate(labels):
+            column = values[:, j]
+            if in_degrees and name in rotational:
+                column = np.radians(column)
+            np.testing.assert_allclose(column, expected[file][name], rtol=1e-15, atol=0, err_msg=name)
+
+        storage = osim.Storage(str(folder / file))
+        assert storage.getSize() == table.getNumRows()
+        assert _labels(storage) == ["time", *labels]
+        assert storage.isInDegrees() == in_degrees
+        last = storage.getSize() - 1
+        np.testing.assert_array_equal(_row(storage, last), values[last], err_msg=file)
+
+
+def test_grf_mot_follows_the_external_loads_layout(folder):
+    r = crutchgait.load_result(folder)
+    table = osim.TimeSeriesTable(str(folder / "grf.mot"))
+    labels = set(table.getColumnLabels())
+    model = osim.Model(str(folder / "model.osim"))
+    loads = osim.ExternalLoads(str(folder / "external_loads.xml"), True)
+    assert loads.getDataFileName() == "grf.mot"
+    assert sorted(loads.get(i).getName() for i in range(loads.getSize())) == sorted(r.grf)
+    model.addModelComponent(loads)
+    model.initSystem()  # connects every ExternalForce to its body and its columns of grf.mot
+    for i in range(loads.getSize()):
+        force = loads.get(i)
+        name = force.getName()
+        assert model.getBodySet().contains(force.get_applied_to_body())
+        for identifier in (force.getForceIdentifier(), force.getPointIdentifier()):
+            assert {identifier + a for a in "xyz"} <= labels
+        assert {force.getTorqueIdentifier() + a for a in "xyz"} <= labels
+        scale = max(1.0, np.abs(r.grf[name]["force"]).max())
+        for k, t in enumerate(r.time):
+            for key, value in (
+                ("force", force.getForceAtTime(t)),
+                ("point", force.getPointAtTime(t)),
+                ("torque", force.getTorqueAtTime(t)),
+            ):
+                np.testing.assert_allclose(
+                    value.to_numpy(), r.grf[name][key][k], rtol=0, atol=1e-12 * scale, err_msg=f"{name} {key}"
+                )
+
+
+def test_osim_model_with_the_motion_applied_matches_our_kinematics(folder):
+    r = crutchgait.load_result(folder)
+    ours = r.model()
+    model = osim.Model(str(folder / "model.osim"))
+    state = model.initSystem()
+    coordinates = model.getCoordinateSet()
+    assert sorted(coordinates.get(i).getName() for i in range(coordinates.getSize())) == sorted(
+        ours.coordinate_names
+    )
+    assert sorted(b.getName() for b in model.getBodySet()) == sorted(ours.body_names)
+    assert model.getTotalMass(state) == pytest.approx(ours.total_mass, rel=1e-14)
+
+    motion = osim.Storage(str(folder / "coordinates.mot"))
+    assert motion.isInDegrees()  # the header says inDegrees=yes: OpenSim converts with the model
+    model.getSimbodyEngine().convertDegreesToRadians(motion)
+    labels = _labels(motion)[1:]
+    q_ours = r.configuration_matrix(ours.coordinate_names)
+    for k in np.unique(np.linspace(0, motion.getSize() - 1, SAMPLE_FRAMES).round().astype(int)):
+        assert motion.getStateVector(int(k)).getTime() == r.time[k]
+        for name, value in zip(labels, _row(motion, int(k)), strict=True):
+            coordinates.get(name).setValue(state, value, False)
+        model.realizePosition(state)
+        poses = ours.forward_kinematics(q_ours[k])
+        for body in model.getBodySet():
+            pose = body.getTransformInGround(state)
+            np.testing.assert_allclose(
+                pose.p().to_numpy(),
+                poses[body.getName()]["position"],
+                rtol=0,
+                atol=POSITION_TOLERANCE,
+                err_msg=f"frame {k}: {body.getName()} origin",
+            )
+            np.testing.assert_allclose(
+                _matrix(pose.R()), poses[body.getName()]["rotation"], rtol=0, atol=1e-12
+            )
+        points = ours.point_positions(q_ours[k])
+        for marker in model.getMarkerSet():
+            np.testing.assert_allclose(
+                marker.getLocationInGround(state).to_numpy(),
+                points[marker.getName()],
+                rtol=0,
+                atol=POSITION_TOLERANCE,
+                err_msg=f"frame {k}: marker {marker.getName()}",
+            )
+        np.testing.assert_allclose(
+            model.calcMassCenterPosition(state).to_numpy(),
+            ours.center_of_mass(q_ours[k]),
+            rtol=0,
+            atol=POSITION_TOLERANCE,
+        )
+
+
+# A model file whose joints need every case of the exporter's mapping: translations then rotations from
+# ground; locked steps before, between and after the driven ones (a locked rotation also turns the later
+# translation axes); a locked rotation between driven rotations; offsets with rotations; a weld.
+TRICKY_MODEL = """
+[model]
+format_version = 1
+name = "mapping_cases"
+
+[[bodies]]
+name = "base"
+mass = 3.0
+com = [0.01, -0.05, 0.02]
+inertia = [0.05, 0.04, 0.06, 0.001, -0.002, 0.003]
+
+[[bodies]]
+name = "arm"
+mass = 1.2
+com = [0.0, -0.2, 0.01]
+inertia = [0.02, 0.005, 0.021, 0.0, 0.001, 0.0]
+
+[[bodies]]
+name = "hand"
+mass = 0.4
+com = [0.03, -0.04, 0.0]
+inertia = [0.002, 0.001, 0.0025, 0.0001, 0.0, 0.0]
+
+[[bodies]]
+name = "tool"
+mass = 0.3
+com = [0.1, 0.0, 0.0]
+inertia = [0.0005, 0.002, 0.002, 0.0, 0.0, 0.0]
+
+[[joints]]
+name = "free"
+parent = "ground"
+child = "base"
+location_in_parent = [0.1, 0.9, -0.05]
+orientation_in_parent = [0.1, -0.2, 0.3]
+steps = [
+  { type = "translation", axis = [1.0, 0.0, 0.0], coordinate = "tx", range = [-2.0, 2.0] },
+  { type = "translation", axis = [0.0, 1.0, 0.2], coordinate = "ty", range = [-2.0, 2.0] },
+  { type = "rotation", axis = [0.0, 0.0, 1.0], coordinate = "rz", range = [-3.0, 3.0] },
+  { type = "rotation", axis = [1.0, 0.0, 0.0], coordinate = "rx", range = [-3.0, 3.0] },
+  { type = "rotation", axis = [0.0, 1.0, 0.0], coordinate = "ry", range = [-3.0, 3.0] },
+]
+
+[[joints]]
+name = "shoulder"
+parent = "base"
+child = "arm"
+location_in_parent = [0.05, 0.3, 0.15]
+orientation_in_parent = [0.0, 0.4, -0.1]
+location_in_child = [0.0, 0.02, 0.0]
+orientation_in_child = [0.2, 0.0, 0.1]
+steps = [
+  { type = "rotation", axis = [0.3, 1.0, 0.0], locked = 0.4 },
+  { type = "translation", axis = [1.0, 0.0, 0.0], locked = 0.1 },
+  { type = "translation", axis = [0.0, 1.0, 0.2], coordinate = "t1", range = [-0.5, 0.5] },
+  { type = "rotation", axis = [1.0, 0.0, 1.0], locked = -0.7 },
+  { type = "translation", axis = [0.0, 0.0, 1.0], coordinate = "t2", range = [-0.5, 0.5] },
+  { type = "rotation", axis = [0.0, 0.0, 1.0], coordinate = "r1", range = [-3.0, 3.0] },
+  { type = "rotation", axis = [0.0, 1.0, 1.0], coordinate = "r2", range = [-3.0, 3.0] },
+  { type = "translation", axis = [1.0, 1.0, 0.0], locked = 0.05 },
+  { type = "rotation", axis = [0.0, 1.0, 0.0], locked = 1.1 },
+]
+
+[[joints]]
+name = "wrist"
+parent = "arm"
+child = "hand"
+location_in_parent = [0.0, -0.4, 0.0]
+steps = [
+  { type = "translation", axis = [1.0, 0.0, 0.3], coordinate = "u1", range = [-0.2, 0.2] },
+  { type = "translation", axis = [0.0, 1.0, 0.0], locked = -0.2 },
+  { type = "translation", axis = [0.0, 0.0, 1.0], coordinate = "u2", range = [-0.2, 0.2] },
+  { type = "rotation", axis = [1.0, 2.0, 0.0], coordinate = "s1", range = [-3.0, 3.0] },
+  { type = "rotation", axis = [1.0, 0.0, 0.0], locked = 0.25 },
+  { type = "rotation", axis = [0.0, 1.0, 1.0], coordinate = "s2", range = [-3.0, 3.0] },
+]
+
+[[joints]]
+name = "grip"
+parent = "hand"
+child = "tool"
+location_in_parent = [0.05, -0.08, 0.0]
+orientation_in_parent = [0.3, 0.2, -0.4]
+location_in_child = [-0.02, 0.0, 0.01]
+steps = [{ type = "rotation", axis = [0.0, 0.0, 1.0], locked = 0.6 }]
+
+[[points]]
+name = "tip"
+body = "tool"
+location = [0.2, 0.0, 0.0]
+radius = 0.01
+
+[[points]]
+name = "knuckle"
+body = "hand"
+location = [0.0, -0.1, 0.02]
+"""
+
+EXPORT_MODELS = {
+    "mapping_cases": lambda: _core.model_from_toml(TRICKY_MODEL, "mapping_cases"),
+    **{
+        f"{subject}-{dimension}": (lambda s=subject, d=dimension: crutchgait.reference_model(s, d))
+        for subject in ("female_160cm_60kg", "male_185cm_80kg")
+        for dimension in ("2d", "2.5d", "3d")
+    },
+}
+
+
+@pytest.mark.parametrize("name", sorted(EXPORT_MODELS))
+def test_exported_joints_move_as_ours_in_opensim(name, tmp_path):
+    ours = EXPORT_MODELS[name]()
+    path = tmp_path / f"{name}.osim"
+    ours.export_osim(str(path))
+    model = osim.Model(str(path))
+    state = model.initSystem()
+    coordinates = model.getCoordinateSet()
+    names = list(ours.coordinate_names)
+    assert coordinates.getSize() == len(names)
+    rng = np.random.default_rng(17)
+    lower, upper = ours.bounds()
+    lower, upper = np.maximum(lower, -3.0), np.minimum(upper, 3.0)
+    for _ in range(6):
+        q, qd = rng.uniform(lower, upper), rng.uniform(-2.0, 2.0, len(names))
+        for i, coordinate in enumerate(names):
+            coordinates.get(coordinate).setValue(state, q[i], False)
+            coordinates.get(coordinate).setSpeedValue(state, qd[i])
+        model.realizeVelocity(state)
+        poses = ours.forward_kinematics(q)
+        for body in model.getBodySet():
+            pose = body.getTransformInGround(state)
+            np.testing.assert_allclose(
+                pose.p().to_numpy(), poses[body.getName()]["position"], rtol=0, atol=POSITION_TOLERANCE
+            )
+            np.testing.assert_allclose(
+                _matrix(pose.R()), poses[body.getName()]["rotation"], rtol=0, atol=1e-12
+            )
+        points = ours.point_positions(q)
+        velocities = ours.point_velocities(q, qd)
+        for marker in model.getMarkerSet():
+            np.testing.assert_allclose(
+                marker.getLocationInGround(state).to_numpy(),
+                points[marker.getName()],
+                rtol=0,
+                atol=POSITION_TOLERANCE,
+            )
+            # OpenSim's velocities come from its mobilizer's own Jacobian, not from the positions.
+            np.testing.assert_allclose(
+                marker.getVelocityInGround(state).to_numpy(), velocities[marker.getName()], rtol=0, atol=1e-9
+            )
+        # Masses, centres of mass and inertias (about the com, body axes) as OpenSim reads them.
+        kinetic = model.getMatterSubsystem().calcKineticEnergy(state)
+        assert kinetic == pytest.approx(ours.kinetic_energy(q, qd), rel=1e-12)
