@@ -1,5 +1,6 @@
 """Stick-figure animation of a result: segments, feet, crutches and GRF arrows, sagittal and frontal views
-side by side. GIF through matplotlib's PillowWriter; MP4 when an ffmpeg writer is available; a frame-strip
+side by side. GIF through matplotlib's PillowWriter; MP4 through matplotlib's FFMpegWriter with the ffmpeg
+program bundled by the imageio-ffmpeg package (a dependency), so MP4 works on a fresh machine; a frame-strip
 PNG for reports."""
 
 from __future__ import annotations
@@ -18,6 +19,20 @@ from .stick_figure import VIEWS, draw  # noqa: E402
 #: Arrow length per body weight of force [m].
 ARROW_M_PER_BW = 0.4
 VIEW_NAMES = ("sagittal", "frontal")
+
+
+def ffmpeg_executable() -> tuple[str | None, str]:
+    """(path of the ffmpeg program for MP4, '') or (None, why there is none).
+
+    imageio-ffmpeg looks at $IMAGEIO_FFMPEG_EXE, then its bundled binary, then an ffmpeg on the PATH."""
+    try:
+        import imageio_ffmpeg
+    except ImportError:
+        return None, "the package imageio-ffmpeg is not installed (pip install imageio-ffmpeg) for MP4"
+    try:
+        return imageio_ffmpeg.get_ffmpeg_exe(), ""
+    except RuntimeError as e:
+        return None, f"imageio-ffmpeg found no ffmpeg program for MP4 ({e})"
 
 
 def _frames(result, model, frames: int | None):
@@ -69,7 +84,13 @@ def animate(
     formats=("gif", "mp4"),
     stem: str = "animation",
 ) -> dict:
-    """Write the animation; returns {'written': [paths], 'skipped': {format: reason}, 'frames': count}."""
+    """Write the animation; returns {'written': [paths], 'skipped': {format: reason}, 'frames': count}.
+
+    A format that cannot be written (MP4 without an ffmpeg program) is listed in 'skipped' with the reason;
+    the CLI prints it."""
+    for fmt in formats:
+        if fmt not in ("gif", "mp4"):
+            raise ValueError(f"animate: format '{fmt}': expected 'gif' or 'mp4'")
     out = Path(out_dir) if out_dir is not None else result.path
     out.mkdir(parents=True, exist_ok=True)
     model = result.model()
@@ -89,13 +110,13 @@ def animate(
             anim.save(path, writer=mpl_animation.PillowWriter(fps=fps))
             written.append(path)
         elif fmt == "mp4":
-            if mpl_animation.writers.is_available("ffmpeg"):
+            ffmpeg, reason = ffmpeg_executable()
+            if ffmpeg is None:
+                skipped["mp4"] = reason
+                continue
+            with matplotlib.rc_context({"animation.ffmpeg_path": ffmpeg}):
                 anim.save(path, writer=mpl_animation.FFMpegWriter(fps=fps))
-                written.append(path)
-            else:
-                skipped["mp4"] = "no ffmpeg writer available (install ffmpeg for MP4)"
-        else:
-            raise ValueError(f"animate: format '{fmt}': expected 'gif' or 'mp4'")
+            written.append(path)
     plt.close(fig)
     return {"written": written, "skipped": skipped, "frames": len(index)}
 
