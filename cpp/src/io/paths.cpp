@@ -1,12 +1,80 @@
 #include "crutchgait/io/paths.hpp"
 
+#include <algorithm>
 #include <cstdlib>
+#include <filesystem>
+#include <stdexcept>
+#include <system_error>
 
 namespace crutchgait::io {
 
+namespace fs = std::filesystem;
+
+namespace {
+
+bool isModelsFolder(const fs::path& folder) {
+  std::error_code ec;
+  return !folder.empty() && fs::is_directory(folder / "mtg", ec);
+}
+
+/// Entries of `folder` whose name starts with `prefix` (no error if `folder` is missing).
+std::vector<fs::path> entriesStartingWith(const fs::path& folder, const std::string& prefix) {
+  std::vector<fs::path> out;
+  std::error_code ec;
+  for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec))
+    if (it->path().filename().string().rfind(prefix, 0) == 0) out.push_back(it->path());
+  return out;
+}
+
+std::string runningExecutable() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string() : exe.string();
+}
+
+}  // namespace
+
+std::vector<std::string> installedModelsCandidates(const std::string& executable) {
+  if (executable.empty()) return {};
+  const fs::path prefix = fs::path(executable).parent_path().parent_path();
+  std::vector<std::string> out;
+  for (const fs::path& lib : entriesStartingWith(prefix, "lib"))  // lib, lib64
+    for (const fs::path& python : entriesStartingWith(lib, "python3"))
+      for (const char* packages : {"site-packages", "dist-packages"})
+        out.push_back((python / packages / "crutchgait" / "models").string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::string findModelsDirectory(const ModelsSearch& search) {
+  if (!search.environment.empty()) {
+    if (isModelsFolder(search.environment)) return search.environment;
+    throw std::runtime_error("CRUTCHGAIT_MODELS_DIR='" + search.environment +
+                             "' is not a crutchgait models folder (expected a directory holding mtg/); fix "
+                             "or unset it");
+  }
+  std::string searched;
+  const std::vector<std::string> installed = installedModelsCandidates(search.executable);
+  for (const std::string& candidate : installed) {
+    if (isModelsFolder(candidate)) return candidate;
+    searched += "\n  " + candidate;
+  }
+  if (installed.empty() && !search.executable.empty())
+    searched += "\n  " + (fs::path(search.executable).parent_path().parent_path() /
+                          "lib*/python3*/{site,dist}-packages/crutchgait/models")
+                             .string();
+  if (isModelsFolder(search.compiled)) return search.compiled;
+  searched += "\n  " + search.compiled + " (the source tree at build time)";
+  throw std::runtime_error(
+      "the crutchgait models folder (model files, MTG sets) was not found; set CRUTCHGAIT_MODELS_DIR to it "
+      "(the models/ folder of the source tree, or crutchgait/models of the installed Python package). "
+      "Searched:" +
+      searched);
+}
+
 std::string modelsDirectory() {
-  if (const char* env = std::getenv("CRUTCHGAIT_MODELS_DIR"); env && *env) return env;
-  return CRUTCHGAIT_MODELS_DIR;
+  const char* env = std::getenv("CRUTCHGAIT_MODELS_DIR");
+  return findModelsDirectory({env ? env : "", runningExecutable(), CRUTCHGAIT_MODELS_DIR});
 }
 
 }  // namespace crutchgait::io
