@@ -28,27 +28,48 @@ TapedFunction::TapedFunction(const Recorder& record, const Eigen::VectorXd& z, c
   fun_.Dependent(az, ay);
   fun_.optimize();
 
-  // Jacobian sparsity (all outputs), then the Hessian sparsity of the sum of all outputs (the union of
-  // every output's Hessian pattern, valid for any weights).
-  const std::size_t n = inputs_, m = outputs_;
-  forward_mode_ = n <= m;
-  CppAD::sparse_rc<SizeVector> identity;
-  if (forward_mode_) {
-    identity.resize(n, n, n);
-    for (std::size_t k = 0; k < n; ++k) identity.set(k, k, k);
-    fun_.for_jac_sparsity(identity, false, false, false, jac_pattern_);
-  } else {
-    identity.resize(m, m, m);
-    for (std::size_t k = 0; k < m; ++k) identity.set(k, k, k);
-    fun_.rev_jac_sparsity(identity, false, false, false, jac_pattern_);
-  }
-  jac_subset_ = CppAD::sparse_rcv<SizeVector, ValueVector>(jac_pattern_);
-  std::vector<bool> select_domain(n, true), select_range(m, true);
-  fun_.for_hes_sparsity(select_domain, select_range, false, hes_pattern_);
-  hes_subset_ = CppAD::sparse_rcv<SizeVector, ValueVector>(hes_pattern_);
-  z_.resize(n);
-  w_.resize(m);
+  findJacobianSparsity();
+  recordGradient(z, dynamic);
+  z_.resize(inputs_);
+  w_.resize(outputs_);
+  zw_.resize(inputs_ + outputs_);
   dyn_.resize(dynamics_);
+}
+
+void TapedFunction::findJacobianSparsity() {
+  // Forward mode always: CppAD evaluates all colours of a forward sparse Jacobian in one multi-direction
+  // sweep, which measured ~10x faster than one reverse sweep per colour on the gait tapes.
+  const std::size_t n = inputs_;
+  CppAD::sparse_rc<SizeVector> identity(n, n, n);
+  for (std::size_t k = 0; k < n; ++k) identity.set(k, k, k);
+  fun_.for_jac_sparsity(identity, false, false, false, jac_pattern_);
+  jac_subset_ = CppAD::sparse_rcv<SizeVector, ValueVector>(jac_pattern_);
+}
+
+void TapedFunction::recordGradient(const Eigen::VectorXd& z, const Eigen::VectorXd& dynamic) {
+  // g(z, w) = d(w'f)/dz, recorded by running reverse mode of f on AD<double> (base2ad). The Hessian of w'f
+  // is then the sparse Jacobian dg/dz, again one multi-direction forward sweep, instead of CppAD's
+  // sparse_hes (a forward and a second-order reverse sweep per colour).
+  const std::size_t n = inputs_, m = outputs_;
+  std::vector<ADScalar> azw(n + m, ADScalar(1.0)), adyn(dynamic.data(), dynamic.data() + dynamic.size());
+  for (std::size_t k = 0; k < n; ++k) azw[k] = z[static_cast<Eigen::Index>(k)];
+  CppAD::ADFun<ADScalar, double> af = fun_.base2ad();
+  CppAD::Independent(azw, adyn);
+  if (dynamics_ > 0) af.new_dynamic(adyn);
+  af.Forward(0, std::vector<ADScalar>(azw.begin(), azw.begin() + static_cast<std::ptrdiff_t>(n)));
+  const std::vector<ADScalar> gradient =
+      af.Reverse(1, std::vector<ADScalar>(azw.begin() + static_cast<std::ptrdiff_t>(n), azw.end()));
+  gradient_fun_.Dependent(azw, gradient);
+  gradient_fun_.optimize();
+
+  // Pattern: the union of every output's Hessian pattern (valid for any weights), as a Jacobian of g in
+  // its z columns.
+  std::vector<bool> select_domain(n, true), select_range(m, true);
+  CppAD::sparse_rc<SizeVector> pattern;
+  fun_.for_hes_sparsity(select_domain, select_range, false, pattern);
+  hes_pattern_.resize(n, n + m, pattern.nnz());
+  for (std::size_t k = 0; k < pattern.nnz(); ++k) hes_pattern_.set(k, pattern.row()[k], pattern.col()[k]);
+  hes_subset_ = CppAD::sparse_rcv<SizeVector, ValueVector>(hes_pattern_);
 }
 
 void TapedFunction::setDynamic(const Eigen::VectorXd& dynamic) {
@@ -58,6 +79,7 @@ void TapedFunction::setDynamic(const Eigen::VectorXd& dynamic) {
   if (dynamics_ == 0) return;
   for (int i = 0; i < dynamics_; ++i) dyn_[i] = dynamic[i];
   fun_.new_dynamic(dyn_);
+  gradient_dynamic_current_ = false;  // updated when a Hessian needs it
 }
 
 void TapedFunction::values(const double* z, double* y) {
@@ -75,18 +97,19 @@ void TapedFunction::reverseGradient(const double* w, double* grad) {
 void TapedFunction::jacobian(const double* z, double* values) {
   z_.assign(z, z + inputs_);
   if (jac_subset_.nnz() == 0) return;
-  if (forward_mode_)
-    fun_.sparse_jac_for(inputs_, z_, jac_subset_, jac_pattern_, "cppad", jac_work_);
-  else
-    fun_.sparse_jac_rev(z_, jac_subset_, jac_pattern_, "cppad", jac_work_);
+  fun_.sparse_jac_for(inputs_, z_, jac_subset_, jac_pattern_, "cppad", jac_work_);
   std::copy(jac_subset_.val().begin(), jac_subset_.val().end(), values);
 }
 
 void TapedFunction::hessian(const double* z, const double* w, double* values) {
   if (hes_subset_.nnz() == 0) return;
-  z_.assign(z, z + inputs_);
-  w_.assign(w, w + outputs_);
-  fun_.sparse_hes(z_, w_, hes_subset_, hes_pattern_, "cppad.symmetric", hes_work_);
+  if (!gradient_dynamic_current_) {
+    gradient_fun_.new_dynamic(dyn_);
+    gradient_dynamic_current_ = true;
+  }
+  std::copy(z, z + inputs_, zw_.begin());
+  std::copy(w, w + outputs_, zw_.begin() + inputs_);
+  gradient_fun_.sparse_jac_for(inputs_, zw_, hes_subset_, hes_pattern_, "cppad", hes_work_);
   std::copy(hes_subset_.val().begin(), hes_subset_.val().end(), values);
 }
 

@@ -25,6 +25,7 @@ class TapedFunction {
   int outputs() const { return outputs_; }
   int dynamics() const { return dynamics_; }
 
+  /// Sets the dynamic parameters of the function and of its gradient tape.
   void setDynamic(const Eigen::VectorXd& dynamic);
   /// y = f(z); leaves the tape at z for reverseGradient.
   void values(const double* z, double* y);
@@ -49,9 +50,13 @@ class TapedFunction {
   CppAD::sparse_rc<SizeVector> jac_pattern_, hes_pattern_;
   CppAD::sparse_rcv<SizeVector, ValueVector> jac_subset_, hes_subset_;
   CppAD::sparse_jac_work jac_work_;
-  CppAD::sparse_hes_work hes_work_;
-  bool forward_mode_ = true;
-  ValueVector z_, w_, y_, dyn_;
+  CppAD::sparse_jac_work hes_work_;
+  CppAD::ADFun<double> gradient_fun_;  ///< g(z, w) = d(w'f)/dz; Hessian = dg/dz
+  ValueVector z_, w_, zw_, y_, dyn_;
+  bool gradient_dynamic_current_ = true;
+
+  void findJacobianSparsity();
+  void recordGradient(const Eigen::VectorXd& z, const Eigen::VectorXd& dynamic);
 };
 
 }  // namespace crutchgait::transcription
