@@ -87,6 +87,14 @@ def _solve(args) -> int:
             "peak vertical force [body weights]: "
             + ", ".join(f"{k} {v['vertical_bw']:.2f}" for k, v in peaks.items())
         )
+    checks = result.physics_checks
+    failed = [c for c in checks.values() if not c["passed"]]
+    if checks and not failed:
+        print(f"all {len(checks)} physics checks passed")
+    elif failed:
+        print(f"{len(failed)} of {len(checks)} physics checks failed:")
+        for c in failed:
+            print(f"  {c['name']} = {c['value']:.3g} {c['unit']} > {c['limit']:.3g} ({c['meaning']})")
     print(f"result: {result.path}")
     return EXIT_OK if result.success else EXIT_SOLVER_FAILURE
 

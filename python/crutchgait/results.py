@@ -152,6 +152,12 @@ class Result:
         return dict(self.metadata.get("objective_terms", {}))
 
     @property
+    def physics_checks(self) -> dict[str, dict]:
+        """The physics checks of the solution by name (value, limit, unit, passed, meaning); empty for results
+        written before they existed."""
+        return {c["name"]: c for c in self.metadata.get("physics_checks", [])}
+
+    @property
     def body_weight_n(self) -> float:
         return float(self.metadata["body_weight_n"])
 

@@ -129,18 +129,49 @@ TEST_CASE("every configuration builds: variables and constraints are named and c
       }
 }
 
-TEST_CASE("an option that is not implemented is an error, not a silent fallback") {
-  CHECK_THROWS_WITH(
-      gait::buildGaitProblem(config("[contact]\ngrf = \"controls\"\n")),
-      "contact.grf: 'controls' (GRF as controls with matching constraints) is not implemented yet; "
-      "use 'model'");
+TEST_CASE("GRF as controls: horizontal GRF controls tied to the contact model, which the guess satisfies") {
+  for (const char* dimension : {"2d", "2.5d", "3d"}) {
+    CAPTURE(dimension);
+    const bool planar = std::string(dimension) != "3d";  // no lateral pelvis translation below 3D
+    const auto g =
+        gait::buildGaitProblem(config(std::string("[model]\ndimension = \"") + dimension +
+                                      "\"\n[contact]\ngrf = \"controls\"\n[mesh]\nintervals = 8\n"));
+    const ocp::Phase& phase = g->ocp.phase(0);
+    CHECK(g->layout.grf_x >= 0);
+    CHECK((g->layout.grf_z >= 0) == !planar);
+    const auto has = [](const auto& list, const std::string& name) {
+      return std::any_of(list.begin(), list.end(), [&](const auto& v) { return v.name == name; });
+    };
+    for (const auto& c : g->contacts.contacts) {
+      CHECK(has(phase.controls(), c.name + "_fx"));
+      CHECK(has(phase.controls(), c.name + "_fz") == !planar);
+      CHECK(has(phase.pathConstraints(), "grf_x_" + c.name));
+      CHECK(has(phase.pathConstraints(), "grf_z_" + c.name) == !planar);
+    }
+    // The guess takes the horizontal controls from the contact model at its samples: on the mesh nodes
+    // (interpolated) their constraints nearly hold.
+    transcription::TranscriptionOptions options;
+    options.scaling = g->scaling;
+    transcription::Transcription nlp(g->ocp, {g->mesh}, g->guess, options);
+    Eigen::VectorXd values(nlp.constraintCount());
+    nlp.constraints(nlp.initialPoint().data(), values.data());
+    const int M = nlp.collocationPoints(0);
+    for (const auto& c : g->contacts.contacts)
+      for (int j = 0; j < M; ++j)
+        CHECK(std::abs(values[nlp.pathConstraint(0, j, phase.pathConstraintIndex("grf_x_" + c.name))]) <
+              0.01 * g->body_weight);
+  }
+  // The model formulation has none of them.
+  const auto model = gait::buildGaitProblem(config("[mesh]\nintervals = 8\n"));
+  CHECK(model->layout.grf_x < 0);
+  for (const auto& u : model->ocp.phase(0).controls()) CHECK(u.name.find("_fx") == std::string::npos);
 }
 
 TEST_CASE("exact derivatives of the transcribed gait problem agree with finite differences") {
-  for (const char* actuation : {"torque_tau", "mtg"}) {
-    CAPTURE(actuation);
-    const auto g = gait::buildGaitProblem(config(std::string("[actuation]\ntype = \"") + actuation +
-                                                 "\"\n[mesh]\nintervals = 5\ndegree = 2\n"));
+  for (const char* variant : {"torque_tau", "mtg", "torque_tau\"\n[contact]\ngrf = \"controls"}) {
+    CAPTURE(variant);
+    const auto g = gait::buildGaitProblem(
+        config(std::string("[actuation]\ntype = \"") + variant + "\"\n[mesh]\nintervals = 5\ndegree = 2\n"));
     transcription::TranscriptionOptions options;
     options.scaling = g->scaling;
     transcription::Transcription nlp(g->ocp, {g->mesh}, g->guess, options);

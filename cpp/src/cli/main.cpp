@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "crutchgait/gait/physics_checks.hpp"
 #include "crutchgait/gait/solve.hpp"
 #include "crutchgait/io/config_file.hpp"
 #include "crutchgait/io/reference_models.hpp"
@@ -43,6 +44,7 @@ void printSummary(const crutchgait::gait::GaitResult& r, const std::string& fold
   std::cout << "\npeak vertical force [body weights]:";
   for (const auto& c : r.contacts)
     std::cout << " " << c.name << " " << c.force.col(1).maxCoeff() / r.body_weight_n;
+  std::cout << "\n" << crutchgait::gait::physicsSummary(crutchgait::gait::physicsChecks(r));
   std::cout << "\nresult: " << folder << "\n";
 }
 

@@ -41,6 +41,7 @@ ContactSet contactSetFor(const multibody::Model& model, const std::string& injur
   set.foot.dissipation = config.foot_dissipation;
   set.foot.static_friction = config.foot_friction;
   set.foot.dynamic_friction = config.foot_friction;
+  set.foot.transition_velocity = config.foot_friction_transition;
   set.crutch.stiffness = config.crutch_stiffness;
   set.crutch.damping = config.crutch_damping;
   for (const char* suffix : {"r", "l"}) {

@@ -50,7 +50,8 @@ void addIfPresent(std::vector<int>& list, int index) {
 /// Penetration at which a contact at rest carries `load` [N] vertically: a flat foot with all its spheres
 /// equally deep (bisection on the sphere law), or a vertical crutch (k delta^1.5 = load). A guess whose
 /// contact-model forces carry the weight needs no vertical residual force to stand; fixed penetrations gave
-/// 0.4 BW under the foot and 0.6 BW on the crutches for 1 BW to carry. At least kMinStancePenetration in stance.
+/// 0.4 BW under the foot and 0.6 BW on the crutches for 1 BW to carry. At least kMinStancePenetration in
+/// stance.
 double penetrationForLoad(const ContactSet& set, const Contact& contact, double load) {
   if (load <= 0.0) return kMinStancePenetration;
   if (contact.kind == "crutch")
@@ -260,14 +261,18 @@ ocp::Guess guessFromMotion(const GaitProblem& g, const CycleMotion& motion) {
   const int na = static_cast<int>(g.actuated.size());
   const int nc = static_cast<int>(g.contacts.contacts.size());
   const int nr = static_cast<int>(g.root.size());
-  Eigen::MatrixXd tau(n, na), grf(n, nc), residual(n, nr);
+  Eigen::MatrixXd tau(n, na), grf(n, nc), grf_x(n, nc), grf_z(n, nc), residual(n, nr);
   multibody::Data<double> data(m);
   ContactState<double> contact;
   for (int k = 0; k < n; ++k) {
     const Eigen::VectorXd q = motion.q.row(k).transpose(), v = qd.row(k).transpose();
     multibody::forwardKinematics<double>(m, data, q, v, Eigen::VectorXd::Zero(m.nq()));
     evaluateContacts(m, data, g.contacts, contact);
-    for (int c = 0; c < nc; ++c) grf(k, c) = contact.resultant[c].y();
+    for (int c = 0; c < nc; ++c) {
+      grf(k, c) = contact.resultant[c].y();
+      grf_x(k, c) = contact.resultant[c].x();
+      grf_z(k, c) = contact.resultant[c].z();
+    }
     const Eigen::VectorXd t =
         multibody::inverseDynamics<double>(m, data, q, v, qdd.row(k).transpose(), contact.external);
     for (int a = 0; a < na; ++a)
@@ -312,6 +317,8 @@ ocp::Guess guessFromMotion(const GaitProblem& g, const CycleMotion& motion) {
   for (size_t c = 0; c < g.contacts.contacts.size(); ++c) {
     column(g.contacts.contacts[c].name + "_fy", grf, static_cast<int>(c));
     column(g.contacts.contacts[c].name + "_fy_rate", grf_rate, static_cast<int>(c));
+    if (l.grf_x >= 0) column(g.contacts.contacts[c].name + "_fx", grf_x, static_cast<int>(c));
+    if (l.grf_z >= 0) column(g.contacts.contacts[c].name + "_fz", grf_z, static_cast<int>(c));
   }
   ocp::Guess guess;
   guess.phases.push_back(p);

@@ -62,7 +62,10 @@ double speedMagnitude(const multibody::Coordinate& c) {
 /// The node function's view of one node: kinematics, contact forces and inverse dynamics.
 struct NodeDynamics {
   Eigen::Matrix<AD, Eigen::Dynamic, 1> q, qd, qdd, tau_id;
-  ContactState<AD> contact;
+  ContactState<AD> contact;  ///< what the inverse dynamics uses
+  /// contact.grf = "controls": the contact model's resultant per contact (contact.resultant then holds the
+  /// GRF variables).
+  std::vector<multibody::Vector3<AD>> model_resultant;
   std::optional<multibody::Data<AD>> data;  ///< link poses at q, for the other point constraints
 };
 
@@ -114,7 +117,8 @@ transcription::Mesh scheduleMesh(const ContactSchedule& schedule, int intervals,
 
 namespace {
 
-VariableLayout layoutFor(const std::string& actuation, int nq, int actuated, int contacts, int root) {
+VariableLayout layoutFor(const std::string& actuation, int nq, int actuated, int contacts, int root,
+                         bool grf_controls, bool planar) {
   VariableLayout l;
   l.nq = nq;
   int s = 0, u = 0;
@@ -135,6 +139,10 @@ VariableLayout layoutFor(const std::string& actuation, int nq, int actuated, int
   }
   l.grf_state = s, s += contacts;
   l.grf_rate = u, u += contacts;
+  if (grf_controls) {
+    l.grf_x = u, u += contacts;
+    if (!planar) l.grf_z = u, u += contacts;
+  }
   l.residual = u, u += root;
   l.states = s;
   l.controls = u;
@@ -213,10 +221,35 @@ void declareVariables(GaitProblem& g, ocp::Phase& phase) {
     phase.addControl(c.name + "_fy_rate", {-200.0 * g.body_weight, 200.0 * g.body_weight});
     mag[c.name + "_fy_rate"] = 10.0 * g.body_weight;
   }
+  for (const auto& [first, axis] : {std::pair{l.grf_x, "_fx"}, std::pair{l.grf_z, "_fz"}})
+    if (first >= 0)
+      for (const Contact& c : g.contacts.contacts) {
+        phase.addControl(c.name + axis, {-2.0 * g.body_weight, 2.0 * g.body_weight});
+        mag[c.name + axis] = g.body_weight;
+      }
   for (int i : g.root) {
     const double bound = residualBound(coords[i], g.config);
     phase.addControl(coords[i].name + "_residual", {-bound, bound});
     mag[coords[i].name + "_residual"] = std::max(bound, 1.0);
+  }
+}
+
+/// contact.grf = "controls": the inverse dynamics takes the GRF variables (fy state, fx/fz controls), and
+/// constraints tie them to the contact model. The model's distribution over a contact's spheres is kept;
+/// the difference between variables and model is shared equally by the spheres, at their centres (it is
+/// zero at every feasible point).
+void useGrfVariables(const GaitProblem& g, const ocp::NodeInput<AD>& in, ContactState<AD>& contact) {
+  const VariableLayout& l = g.layout;
+  int sphere = 0;
+  for (size_t c = 0; c < g.contacts.contacts.size(); ++c) {
+    const int k = static_cast<int>(c);
+    multibody::Vector3<AD> variables(in.u[l.grf_x + k], in.x[l.grf_state + k],
+                                     l.grf_z >= 0 ? in.u[l.grf_z + k] : AD(0));
+    if (l.grf_z < 0) variables.z() = contact.resultant[c].z();  // planar: no lateral force variable
+    const int spheres = static_cast<int>(g.contacts.contacts[c].spheres.size());
+    const multibody::Vector3<AD> share = (variables - contact.resultant[c]) / static_cast<double>(spheres);
+    for (int s = 0; s < spheres; ++s, ++sphere) contact.external[sphere].force += share;
+    contact.resultant[c] = variables;
   }
 }
 
@@ -232,6 +265,10 @@ void evaluateNode(const GaitProblem& g, const ocp::NodeInput<AD>& in, NodeDynami
   const Eigen::Matrix<AD, Eigen::Dynamic, 1> zero = Eigen::Matrix<AD, Eigen::Dynamic, 1>::Zero(l.nq);
   multibody::forwardKinematics<AD>(model, data, n.q, n.qd, zero);
   evaluateContacts(model, data, g.contacts, n.contact);
+  if (l.grf_x >= 0) {
+    n.model_resultant = n.contact.resultant;
+    useGrfVariables(g, in, n.contact);
+  }
   n.tau_id = multibody::inverseDynamics<AD>(model, data, n.q, n.qd, n.qdd, n.contact.external);
 }
 
@@ -265,8 +302,8 @@ void addGaitDynamics(GaitProblem& g, ocp::Phase& phase) {
 
 /// First path-constraint index of each group (declared in this order).
 struct PathLayout {
-  int dynamics = 0, residuals = 0, grf = 0, clearance = 0, tip_slip = 0, symmetry = 0, follow = -1,
-      lateral = -1;
+  int dynamics = 0, residuals = 0, grf = 0, grf_horizontal = 0, clearance = 0, tip_slip = 0, symmetry = 0,
+      follow = -1, lateral = -1;
   int slip_per_tip = 1, symmetry_count = 0;
   /// Spheres (global index over the contact set, and their contact) with a clearance constraint; and the
   /// crutch tips with a no-slip constraint. Duplicates are left out: identical constraints violate the
@@ -311,6 +348,14 @@ PathLayout declarePathConstraints(GaitProblem& g, ocp::Phase& phase) {
     phase.declarePathConstraint("grf_" + c.name, Bounds::fixed(0.0));
     mag["grf_" + c.name] = g.body_weight;
   }
+  // GRF as controls: "control = contact-model GRF" for the horizontal components.
+  p.grf_horizontal = static_cast<int>(phase.pathConstraints().size());
+  for (const auto& [first, axis] : {std::pair{g.layout.grf_x, "_x_"}, std::pair{g.layout.grf_z, "_z_"}})
+    if (first >= 0)
+      for (const Contact& c : g.contacts.contacts) {
+        phase.declarePathConstraint(std::string("grf") + axis + c.name, Bounds::fixed(0.0));
+        mag[std::string("grf") + axis + c.name] = g.body_weight;
+      }
   p.clearance = static_cast<int>(phase.pathConstraints().size());
   const bool mirrored = planar(model);
   const std::vector<int> owner = sphereContacts(g.contacts);
@@ -445,18 +490,21 @@ void addGaitNodeFunction(GaitProblem& g, ocp::Phase& phase, const PathLayout& p,
       residuals += r * r;
     }
     AD grf_rate(0);
-    for (size_t c = 0; c < g.contacts.contacts.size(); ++c) {
-      out.path[p.grf + static_cast<int>(c)] =
-          in.x[l.grf_state + static_cast<int>(c)] - n.contact.resultant[c].y();
-      const AD rate = in.u[l.grf_rate + static_cast<int>(c)] / g.body_weight;
+    const int nc = static_cast<int>(g.contacts.contacts.size());
+    const auto& model_grf = l.grf_x >= 0 ? n.model_resultant : n.contact.resultant;
+    for (int c = 0; c < nc; ++c) {
+      out.path[p.grf + c] = in.x[l.grf_state + c] - model_grf[c].y();
+      if (l.grf_x >= 0) out.path[p.grf_horizontal + c] = in.u[l.grf_x + c] - model_grf[c].x();
+      if (l.grf_z >= 0) out.path[p.grf_horizontal + nc + c] = in.u[l.grf_z + c] - model_grf[c].z();
+      const AD rate = in.u[l.grf_rate + c] / g.body_weight;
       grf_rate += rate * rate;
     }
     for (size_t k = 0; k < p.clearance_spheres.size(); ++k)
       out.path[p.clearance + static_cast<int>(k)] = n.contact.clearance[p.clearance_spheres[k]];
     int slip = 0;
     for (int sphere : p.slip_spheres) {
-      out.path[p.tip_slip + slip++] = n.contact.centre_velocity[sphere].x();
-      if (p.slip_per_tip == 2) out.path[p.tip_slip + slip++] = n.contact.centre_velocity[sphere].z();
+      out.path[p.tip_slip + slip++] = n.contact.contact_point_velocity[sphere].x();
+      if (p.slip_per_tip == 2) out.path[p.tip_slip + slip++] = n.contact.contact_point_velocity[sphere].z();
     }
     if (p.lateral < 0) {
       for (int k = 0; k < p.symmetry_count; ++k) {
@@ -603,10 +651,6 @@ std::vector<biomech::MtgPair> mtgPairsFor(const GaitProblem& g, const std::strin
 }  // namespace
 
 std::unique_ptr<GaitProblem> buildGaitProblem(const GaitConfig& config, const std::string& base_dir) {
-  if (config.contact.grf != "model")
-    throw std::invalid_argument(
-        "contact.grf: '" + config.contact.grf +
-        "' (GRF as controls with matching constraints) is not implemented yet; use 'model'");
   auto owned = std::make_unique<GaitProblem>();
   GaitProblem& g = *owned;
   g.config = config;
@@ -624,7 +668,8 @@ std::unique_ptr<GaitProblem> buildGaitProblem(const GaitConfig& config, const st
   g.torque_scale = 0.1 * g.body_weight;  // BW x 0.1 m: about 60 N m for 60 kg
   for (int i = 0; i < model.nq(); ++i) (isRoot(model.coordinates()[i]) ? g.root : g.actuated).push_back(i);
   g.layout = layoutFor(config.actuation.type, model.nq(), static_cast<int>(g.actuated.size()),
-                       static_cast<int>(g.contacts.contacts.size()), static_cast<int>(g.root.size()));
+                       static_cast<int>(g.contacts.contacts.size()), static_cast<int>(g.root.size()),
+                       config.contact.grf == "controls", planar(model));
   if (config.actuation.type == "mtg") g.mtg = mtgPairsFor(g, base_dir);
 
   ocp::Phase& phase = g.ocp.addPhase("cycle");

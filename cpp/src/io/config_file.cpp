@@ -308,6 +308,11 @@ const std::vector<Field>& fields() {
             "contact.foot_friction", [](auto& c) -> auto& { return c.contact.foot_friction; }, 0.0, 5.0,
             false, "Dynamic friction coefficient of the foot spheres."),
         numberField(
+            "contact.foot_friction_transition",
+            [](auto& c) -> auto& { return c.contact.foot_friction_transition; }, 0.0, 10.0, true,
+            "Slip speed at which foot friction saturates [m/s]; smaller = less creep in stance, stiffer "
+            "problem."),
+        numberField(
             "contact.crutch_stiffness", [](auto& c) -> auto& { return c.contact.crutch_stiffness; }, 0.0, 1e9,
             true, "Crutch tip stiffness k in k d^1.5 + c d^1.5 dd [N/m^1.5]."),
         numberField(

@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <variant>
 
+#include "crutchgait/gait/physics_checks.hpp"
 #include "crutchgait/io/config_file.hpp"
 #include "crutchgait/io/model_file.hpp"
 #include "crutchgait/io/osim_export.hpp"
@@ -422,6 +423,18 @@ Json tablesJson(const std::vector<Table>& tables) {
   return out;
 }
 
+Json physicsChecksJson(const GaitResult& r) {
+  Json out = Json::array();
+  for (const gait::PhysicsCheck& c : gait::physicsChecks(r))
+    out.push_back({{"name", c.name},
+                   {"meaning", c.meaning},
+                   {"value", number(c.value)},
+                   {"limit", number(c.limit)},
+                   {"unit", c.unit},
+                   {"passed", c.passed()}});
+  return out;
+}
+
 Json resultDocument(const GaitResult& r, const multibody::Model& model, const std::vector<Table>& tables,
                     const std::vector<std::string>& files, const std::vector<std::string>& extra_warnings) {
   Json terms = Json::object();
@@ -462,6 +475,7 @@ Json resultDocument(const GaitResult& r, const multibody::Model& model, const st
           {"contacts", contacts},
           {"peaks", peaks},
           {"mean_grf", mean_grf},
+          {"physics_checks", physicsChecksJson(r)},
           {"parameters", parameters},
           {"worst_violations", violations},
           {"warnings", warnings},

@@ -46,12 +46,13 @@ struct WeightBearingConfig {
 };
 
 struct ContactConfig {
-  std::string grf = "model";          ///< model: GRF from the contact laws; controls: GRF controls + matching
-  double foot_stiffness = 1.0e6;      ///< N/m^2, Hunt-Crossley plane-strain modulus
-  double foot_dissipation = 2.0;      ///< s/m
-  double foot_friction = 0.8;         ///< dynamic friction coefficient
-  double crutch_stiffness = 45000.0;  ///< N/m^1.5
-  double crutch_damping = 50000.0;    ///< N s/m^2.5
+  std::string grf = "model";      ///< model: GRF from the contact laws; controls: GRF controls + matching
+  double foot_stiffness = 1.0e6;  ///< N/m^2, Hunt-Crossley plane-strain modulus
+  double foot_dissipation = 2.0;  ///< s/m
+  double foot_friction = 0.8;     ///< dynamic friction coefficient
+  double foot_friction_transition = 0.1;  ///< m/s, slip speed where friction saturates (gait2d: 0.1)
+  double crutch_stiffness = 45000.0;      ///< N/m^1.5
+  double crutch_damping = 50000.0;        ///< N s/m^2.5
 };
 
 struct MeshConfig {

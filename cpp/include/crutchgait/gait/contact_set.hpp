@@ -53,6 +53,9 @@ struct ContactState {
   std::vector<multibody::Vector3<S>> application;      ///< per sphere: contact point (world)
   std::vector<S> clearance;                            ///< per sphere: lowest point above ground [m]
   std::vector<multibody::Vector3<S>> centre_velocity;  ///< per sphere (world)
+  /// Per sphere: velocity of the sphere's material point at the contact point (world); its horizontal
+  /// part is the slip speed (zero when the sphere rolls or stands).
+  std::vector<multibody::Vector3<S>> contact_point_velocity;
 };
 
 template <class S>
@@ -64,6 +67,7 @@ void evaluateContacts(const multibody::Model& model, const multibody::Data<S>& d
   out.application.clear();
   out.clearance.clear();
   out.centre_velocity.clear();
+  out.contact_point_velocity.clear();
   for (const Contact& contact : set.contacts) {
     Vector3<S> total = Vector3<S>::Zero();
     for (const ContactSphere& sphere : contact.spheres) {
@@ -98,6 +102,7 @@ void evaluateContacts(const multibody::Model& model, const multibody::Data<S>& d
       out.application.push_back(point);
       out.clearance.push_back(centre.y() - S(sphere.radius));
       out.centre_velocity.push_back(velocity);
+      out.contact_point_velocity.push_back(velocity + omega.cross(point - centre));
       total += force;
     }
     out.resultant.push_back(total);

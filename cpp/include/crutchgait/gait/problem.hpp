@@ -24,6 +24,9 @@ struct VariableLayout {
   int q = 0, qd = 0, qdd_state = -1, tau_state = -1, grf_state = -1;      ///< states
   int qdd_control = -1, jerk = -1, tau_rate = -1, tau_control = -1;       ///< controls
   int activation_positive = -1, activation_negative = -1, grf_rate = -1;  ///< controls
+  /// contact.grf = "controls": horizontal GRF per contact as controls (x for every contact, then z unless
+  /// planar); the vertical one is the `<contact>_fy` state in both formulations.
+  int grf_x = -1, grf_z = -1;
   /// Residual actuators of the root coordinates (controls, tied to the root's inverse dynamics by equality
   /// constraints, so that their penalty is convex in its own variables).
   int residual = -1;

@@ -1,0 +1,183 @@
+"""Benchmark of the crutch-gait convergence matrix (not a test).
+
+Solves every configuration of issue 4's matrix from its default initial guess with the C++ program
+`crutchgait-solve` (one process per case, single-threaded linear algebra), and prints per configuration:
+status, iterations, wall time against its target, the share of NLP evaluations (functions + derivatives)
+in the solve, peak memory (RSS) against its limit, the objective, the peak vertical force per foot and
+crutch in body weights, and the physics checks of the solution. Then the loads against the reference
+(design section 8): swing-through ~0.6 BW per crutch and ~1.1 BW under the healthy foot; three-point
+(60 kg) ~200 N on the crutches and ~200 N on the feet at the same time.
+
+Run:   python benchmarks/bench_gait.py [--only NAME ...] [--quick] [--keep DIR]
+       (--quick: the 2D cases only; --keep: leave the result folders in DIR)
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import crutchgait
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+EXAMPLES = ROOT / "examples"
+NLP_SHARE_TARGET = 0.30
+
+
+@dataclass
+class Case:
+    name: str  # examples/<name>.toml
+    time_target_s: float | None  # issue 4's target, where it sets one
+    rss_limit_mb: float
+
+
+MATRIX = [
+    Case("swing_through_2d", 10.0, 1024),
+    Case("swing_through_2d_jerk", None, 1024),
+    Case("swing_through_2d_mtg", None, 1024),
+    Case("three_point_2d", None, 1024),
+    Case("three_point_2d_jerk", None, 1024),
+    Case("three_point_2d_mtg", None, 1024),
+    Case("three_point_2d_left", None, 1024),
+    Case("three_point_2d_male", None, 1024),
+    Case("three_point_2.5d_jerk", None, 1024),
+    Case("three_point_2.5d_mtg", 60.0, 1024),
+    Case("three_point_3d_mtg", 300.0, 4096),
+]
+
+
+def solver_program() -> str:
+    explicit = os.environ.get("CRUTCHGAIT_SOLVE")
+    if explicit:
+        return explicit
+    found = shutil.which("crutchgait-solve") or shutil.which(
+        "crutchgait-solve", path=str(Path(sys.executable).parent)
+    )
+    if not found:
+        sys.exit("bench_gait: crutchgait-solve not found (install the package, or set CRUTCHGAIT_SOLVE)")
+    return found
+
+
+def run_case(program: str, case: Case, out_root: Path) -> dict:
+    """Solves one configuration in its own process; returns result.json plus wall time and peak RSS."""
+    folder = out_root / case.name
+    log = out_root / f"{case.name}.log"
+    start = time.perf_counter()
+    with open(log, "w") as stream:
+        process = subprocess.Popen(
+            [program, str(EXAMPLES / f"{case.name}.toml"), "-o", str(folder), "--overwrite"],
+            stdout=stream,
+            stderr=subprocess.STDOUT,
+        )
+        _, exit_status, usage = os.wait4(process.pid, 0)
+    wall = time.perf_counter() - start
+    result_file = folder / "result.json"
+    if not result_file.is_file():
+        return {
+            "status": f"no result (exit {os.waitstatus_to_exitcode(exit_status)}, see {log})",
+            "wall": wall,
+        }
+    result = json.loads(result_file.read_text())
+    result["wall"] = wall
+    result["rss_mb"] = usage.ru_maxrss / 1024.0  # kB on Linux
+    result["folder"] = folder
+    return result
+
+
+def vertical_grf(folder: Path) -> dict[str, np.ndarray]:
+    """Vertical GRF per contact over time [N], from the result's grf.mot."""
+    r = crutchgait.load_result(folder)
+    return {name: g["force"][:, 1] for name, g in r.grf.items()}
+
+
+def reference_line(case: Case, result: dict) -> str:
+    """The loads the reference reports, next to ours."""
+    peaks = {k: v["vertical_bw"] for k, v in result.get("peaks", {}).items()}
+    roles = {c["name"]: c for c in result.get("contacts", [])}
+    crutch = max(v for k, v in peaks.items() if roles[k]["kind"] == "crutch")
+    healthy = next(v for k, v in peaks.items() if roles[k].get("role") == "healthy")
+    if result["config"]["gait"]["pattern"] == "swing-through":
+        return f"peak per crutch {crutch:.2f} BW (ref ~0.6), healthy foot {healthy:.2f} BW (ref ~1.1)"
+    # Three-point: while the healthy foot swings, the injured foot and both crutches carry the body.
+    fy = vertical_grf(result["folder"])
+    healthy_name = next(k for k, c in roles.items() if c.get("role") == "healthy")
+    injured_name = next(k for k, c in roles.items() if c.get("role") == "injured")
+    swing = fy[healthy_name] < 0.01 * result["body_weight_n"]
+    crutches = sum(fy[k] for k, c in roles.items() if c["kind"] == "crutch")
+    if not swing.any():
+        return "three-point: the healthy foot never leaves the ground"
+    return (
+        f"healthy-foot swing: crutches {crutches[swing].mean():.0f} N, injured foot "
+        f"{fy[injured_name][swing].mean():.0f} N, "
+        f"together {(crutches + fy[injured_name])[swing].mean():.0f} N "
+        f"(ref ~200 N + ~200 N for 60 kg); peak per crutch {crutch:.2f} BW, healthy foot {healthy:.2f} BW"
+    )
+
+
+def print_row(case: Case, r: dict) -> None:
+    if "iterations" not in r:
+        print(f"{case.name:24s} {r['status']}")
+        return
+    share = r["nlp_evaluation_time_s"] / r["solve_time_s"] if r["solve_time_s"] > 0 else float("nan")
+    target = "" if case.time_target_s is None else f"<={case.time_target_s:.0f}"
+    time_ok = (
+        "" if case.time_target_s is None else ("ok" if r["solve_time_s"] <= case.time_target_s else "MISS")
+    )
+    checks = r.get("physics_checks", [])
+    failed = [c["name"] for c in checks if not c["passed"]]
+    peaks = " ".join(f"{k}={v['vertical_bw']:.2f}" for k, v in r.get("peaks", {}).items())
+    print(
+        f"{case.name:24s} {r['status']:>10s} {r['iterations']:5d} {r['solve_time_s']:8.1f} {target:>5s}"
+        f" {time_ok:>4s} {100 * share:5.0f}% {'ok' if share <= NLP_SHARE_TARGET else 'MISS':>4s}"
+        f" {r['rss_mb']:7.0f}/{case.rss_limit_mb:<5.0f} {r['objective']:9.5f}  {peaks}"
+        f"  checks {len(checks) - len(failed)}/{len(checks)}"
+        + (f" FAILED {','.join(failed)}" if failed else "")
+    )
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--only", nargs="*", help="configuration names (examples/<name>.toml)")
+    parser.add_argument("--quick", action="store_true", help="the 2D configurations only")
+    parser.add_argument("--keep", help="write the result folders here and keep them")
+    args = parser.parse_args()
+    cases = [
+        c for c in MATRIX if (not args.only or c.name in args.only) and (not args.quick or "_2d" in c.name)
+    ]
+    program = solver_program()
+    out_root = Path(args.keep) if args.keep else Path(tempfile.mkdtemp(prefix="bench_gait_"))
+    out_root.mkdir(parents=True, exist_ok=True)
+    print(f"crutch-gait convergence matrix ({program}; results in {out_root})")
+    print(
+        f"{'configuration':24s} {'status':>10s} {'iter':>5s} {'time s':>8s} {'target':>10s}"
+        f" {'NLP':>6s} {'<=30%':>4s}"
+        f" {'RSS/limit MB':>13s} {'objective':>9s}  peak vertical force [BW]  physics checks"
+    )
+    results = {}
+    for case in cases:
+        results[case.name] = run_case(program, case, out_root)
+        print_row(case, results[case.name])
+        sys.stdout.flush()
+    print("\nloads against the reference (design section 8)")
+    for case in cases:
+        r = results[case.name]
+        if r.get("success"):
+            print(f"{case.name:24s} {reference_line(case, r)}")
+    converged = sum(bool(r.get("success")) for r in results.values())
+    print(f"\n{converged} of {len(cases)} configurations converged to 'optimal'")
+    if not args.keep:
+        shutil.rmtree(out_root, ignore_errors=True)
+    return 0 if converged == len(cases) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,159 @@
+#include "crutchgait/gait/physics_checks.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "crutchgait/gait/contact_set.hpp"
+#include "crutchgait/multibody.hpp"
+
+namespace crutchgait::gait {
+
+namespace {
+
+/// Mean over the cycle of a quantity at the state nodes (trapezoid rule on the node times).
+double cycleMean(const Eigen::VectorXd& t, const Eigen::VectorXd& v) {
+  double integral = 0.0;
+  for (Eigen::Index k = 0; k + 1 < t.size(); ++k) integral += 0.5 * (v[k] + v[k + 1]) * (t[k + 1] - t[k]);
+  return integral / (t[t.size() - 1] - t[0]);
+}
+
+/// Mean of a residual column over the cycle (0 when the model has no such root coordinate).
+double meanResidual(const GaitResult& r, const std::string& name) {
+  const int c = r.residuals.column(name);
+  return c < 0 ? 0.0 : cycleMean(r.time, r.residuals.values.col(c));
+}
+
+void forceBalance(const GaitResult& r, const PhysicsTolerances& tol, std::vector<PhysicsCheck>& out) {
+  const Eigen::Index n = r.time.size();
+  Eigen::VectorXd fx = Eigen::VectorXd::Zero(n), fy = Eigen::VectorXd::Zero(n);
+  for (const ContactTrajectory& c : r.contacts) fx += c.force.col(0), fy += c.force.col(1);
+  // Periodic motion: momentum returns to its start, so ground forces plus residuals balance gravity.
+  const double vertical = cycleMean(r.time, fy) + meanResidual(r, "pelvis_ty") - r.system_weight_n;
+  const double horizontal = cycleMean(r.time, fx) + meanResidual(r, "pelvis_tx");
+  out.push_back({"vertical_grf_balance", "mean vertical GRF (+ residual) minus weight of body and crutches",
+                 std::abs(vertical) / r.body_weight_n, tol.force_balance_bw, "BW"});
+  out.push_back({"horizontal_grf_balance", "mean horizontal GRF (+ residual)",
+                 std::abs(horizontal) / r.body_weight_n, tol.force_balance_bw, "BW"});
+}
+
+/// Slip speed of a loaded contact: the horizontal speed of its contact points, weighted by their load.
+struct SlipMeter {
+  double weighted_speed = 0.0, load = 0.0;
+  void add(const Eigen::Vector3d& point_velocity, double vertical_force) {
+    if (vertical_force <= 0.0) return;
+    weighted_speed += vertical_force * std::hypot(point_velocity.x(), point_velocity.z());
+    load += vertical_force;
+  }
+  double speed() const { return load > 0.0 ? weighted_speed / load : 0.0; }
+};
+
+void kinematicChecks(const GaitResult& r, const PhysicsTolerances& tol, std::vector<PhysicsCheck>& out) {
+  const multibody::Model model(r.model);
+  multibody::Data<double> data(model);
+  const ContactSet set = contactSetFor(model, r.config.gait.injured_side, r.config.contact);
+  const Eigen::Index n = r.time.size();
+  const size_t nc = set.contacts.size();
+  std::vector<Eigen::VectorXd> slip(nc, Eigen::VectorXd::Zero(n));
+  std::vector<bool> stance_any(nc, false);
+  std::vector<const ContactTrajectory*> reported(nc);
+  for (size_t c = 0; c < nc; ++c)
+    for (const ContactTrajectory& t : r.contacts)
+      if (t.name == set.contacts[c].name) reported[c] = &t;
+  for (size_t c = 0; c < nc; ++c)
+    if (!reported[c])
+      throw std::invalid_argument("physics checks: the result has no contact " + set.contacts[c].name);
+  double off_axis = 0.0, pull = 0.0;
+  ContactState<double> state;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const Eigen::VectorXd q = r.coordinates.values.row(k).transpose(),
+                          qd = r.speeds.values.row(k).transpose();
+    multibody::forwardKinematics<double>(model, data, q, qd, Eigen::VectorXd::Zero(model.nq()));
+    evaluateContacts(model, data, set, state);
+    int sphere = 0;
+    for (size_t c = 0; c < nc; ++c) {
+      const Contact& contact = set.contacts[c];
+      SlipMeter meter;
+      for (size_t s = 0; s < contact.spheres.size(); ++s, ++sphere)
+        meter.add(state.contact_point_velocity[sphere], state.external[sphere].force.y());
+      const double load = state.resultant[c].y();
+      if (load > tol.stance_load_bw * r.body_weight_n) {
+        slip[c][k] = meter.speed();
+        stance_any[c] = true;
+      }
+      if (contact.kind == "crutch") {
+        const Eigen::Vector3d tip = multibody::pointPosition<double>(model, data, contact.spheres[0].point);
+        const Eigen::Vector3d axis =
+            (multibody::pointPosition<double>(model, data, contact.axis_point) - tip).normalized();
+        const Eigen::Vector3d f = reported[c]->force.row(k).transpose();  // as written to the result
+        off_axis = std::max(off_axis, f.cross(axis).norm() / (1.0 + f.norm()));
+        pull = std::max(pull, -f.dot(axis));
+      }
+    }
+  }
+  out.push_back({"crutch_force_on_axis", "largest |f x axis| / (1 N + |f|) of the crutch forces", off_axis,
+                 tol.crutch_off_axis, "-"});
+  out.push_back({"crutch_force_pushes", "largest pulling crutch force along the axis", std::max(pull, 0.0),
+                 tol.crutch_pull_n, "N"});
+  for (size_t c = 0; c < nc; ++c) {
+    if (!stance_any[c]) continue;
+    double distance = 0.0;
+    for (Eigen::Index k = 0; k + 1 < n; ++k)
+      distance += 0.5 * (slip[c][k] + slip[c][k + 1]) * (r.time[k + 1] - r.time[k]);
+    out.push_back({"stance_sliding:" + set.contacts[c].name,
+                   "distance the loaded contact points slide over the cycle", distance, tol.stance_slip_m,
+                   "m"});
+  }
+}
+
+void actuatorChecks(const GaitResult& r, const PhysicsTolerances& tol, std::vector<PhysicsCheck>& out) {
+  // Dynamics hold at the collocation points: every state node but the last.
+  const Eigen::Index rows = r.time.size() - 1;
+  const Eigen::MatrixXd gap =
+      (r.joint_torques_id.values - r.joint_torques_actuator.values).topRows(rows).cwiseAbs();
+  out.push_back({"inverse_dynamics_equals_actuators",
+                 "largest |tau_ID - tau_actuator| at the collocation points",
+                 gap.size() ? gap.maxCoeff() : 0.0, tol.torque_gap_nm, "N m"});
+  const multibody::Model model(r.model);
+  double excess = 0.0;
+  for (size_t j = 0; j < r.residuals.names.size(); ++j) {
+    const auto& coordinate = model.coordinates()[model.coordinateIndex(r.residuals.names[j])];
+    const double bound = coordinate.type == multibody::MotionType::Translation
+                             ? r.config.actuation.residual_force_bound
+                             : r.config.actuation.residual_moment_bound;
+    const double largest =
+        r.residuals.values.col(static_cast<Eigen::Index>(j)).head(rows).cwiseAbs().maxCoeff();
+    excess = std::max(excess, largest - bound);
+  }
+  out.push_back({"residuals_within_bounds", "largest residual force/moment beyond its bound",
+                 std::max(excess, 0.0), tol.residual_bound_excess, "N or N m"});
+}
+
+}  // namespace
+
+std::vector<PhysicsCheck> physicsChecks(const GaitResult& result, const PhysicsTolerances& tolerances) {
+  std::vector<PhysicsCheck> checks;
+  if (result.time.size() < 2) return checks;
+  forceBalance(result, tolerances, checks);
+  kinematicChecks(result, tolerances, checks);
+  actuatorChecks(result, tolerances, checks);
+  return checks;
+}
+
+std::string physicsSummary(const std::vector<PhysicsCheck>& checks) {
+  std::ostringstream s;
+  const auto failed = std::count_if(checks.begin(), checks.end(), [](const auto& c) { return !c.passed(); });
+  if (failed == 0) {
+    s << "all " << checks.size() << " physics checks passed";
+    return s.str();
+  }
+  s << failed << " of " << checks.size() << " physics checks failed:";
+  for (const PhysicsCheck& c : checks)
+    if (!c.passed())
+      s << "\n  " << c.name << " = " << c.value << " " << c.unit << " > " << c.limit << " (" << c.meaning
+        << ")";
+  return s.str();
+}
+
+}  // namespace crutchgait::gait
