@@ -94,6 +94,13 @@ if(CRUTCHGAIT_BUILD_BENCHMARKS)
     add_executable(${bench_name} ${bench_source})
     target_link_libraries(${bench_name} PRIVATE crutchgait_core)
   endforeach()
+  # The NLP exporter for benchmarks/bench_casadi_gait.py needs CppAD's JSON writer, the one part of CppAD
+  # we use that is compiled (cppad_lib, shipped by cmeel-cppad); only this benchmark tool links it.
+  find_library(CPPAD_LIB cppad_lib HINTS ${CPPAD_INCLUDE_DIR}/../lib NO_DEFAULT_PATH)
+  if(CPPAD_LIB)
+    add_executable(crutchgait-nlp-export ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/nlp_export.cpp)
+    target_link_libraries(crutchgait-nlp-export PRIVATE crutchgait_core ${CPPAD_LIB})
+  endif()
 endif()
 
 # Teaching examples (short programs; the tests run them).

@@ -895,6 +895,51 @@ void Transcription::hessianValues(const double* x, double objective_factor, cons
   d.hessian.apply(d.hes_buffer, values);
 }
 
+NlpStructure Transcription::structure() const {
+  const Impl& d = *impl_;
+  NlpStructure out;
+  out.variables = d.n;
+  out.constraints = d.m;
+  const auto add = [](NlpStructure::Triplets& t, int row, int col, double value) {
+    t.rows.push_back(row);
+    t.cols.push_back(col);
+    t.values.push_back(value);
+  };
+  for (const PhaseData& ph : d.phases) {
+    NlpStructure::PhaseTape p;
+    p.function = ph.tape.get();
+    p.inputs = ph.nz();
+    p.outputs = ph.ny();
+    p.nodes = ph.M;
+    p.z_index = ph.z_index;
+    p.dynamics = ph.nd;
+    for (const Eigen::VectorXd& dyn : ph.dynamic)
+      p.dynamic.insert(p.dynamic.end(), dyn.data(), dyn.data() + dyn.size());
+    p.objective_y.assign(static_cast<std::size_t>(ph.M) * ph.ny(), 0.0);
+    // The same assembly as constraints() and objective().
+    for (int j = 0; j < ph.M; ++j) {
+      for (int r = 0; r < ph.nx; ++r)
+        for (const auto& [node, c] : ph.x_terms[j])
+          add(out.linear_x, ph.defectRow(j, r), ph.stateVar(node, r), c);
+      for (int c = 0; c < ph.nc; ++c) add(p.linear_y, ph.pathRow(j, c), j * ph.ny() + ph.nx + c, 1.0);
+      for (const auto& [row_node, c] : ph.f_refs[j])
+        for (int r = 0; r < ph.nx; ++r) add(p.linear_y, ph.defectRow(row_node, r), j * ph.ny() + r, c);
+      for (int q = 0; q < ph.nq; ++q)
+        p.objective_y[static_cast<std::size_t>(j) * ph.ny() + ph.nx + ph.nc + q] =
+            ph.quadrature[j] * ph.spec->integrals()[q].weight;
+    }
+    out.phases.push_back(std::move(p));
+  }
+  if (d.endpoint) {
+    out.endpoint = d.endpoint.get();
+    out.endpoint_index = d.e_index;
+    for (int i = 0; i < d.nb; ++i) add(out.linear_endpoint, d.boundary_offset + i, i, 1.0);
+    out.objective_endpoint.assign(d.nb + d.nm, 0.0);
+    for (int i = 0; i < d.nm; ++i) out.objective_endpoint[d.nb + i] = d.problem.mayerTerms()[i].weight;
+  }
+  return out;
+}
+
 std::string Transcription::variableName(int i) const {
   const Impl& d = *impl_;
   if (i < 0 || i >= d.n) return "x[" + std::to_string(i) + "]";

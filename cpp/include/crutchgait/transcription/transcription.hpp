@@ -23,6 +23,7 @@
 #include "crutchgait/ocp/problem.hpp"
 #include "crutchgait/transcription/mesh.hpp"
 #include "crutchgait/transcription/sparse_nlp.hpp"
+#include "crutchgait/transcription/taped_function.hpp"
 
 namespace crutchgait::transcription {
 
@@ -62,6 +63,37 @@ struct TranscriptionOptions {
 struct TermValue {
   std::string name;
   double value;
+};
+
+/// The NLP written out for another modelling tool (e.g. to rebuild the very same problem in CasADi):
+/// every node function as its CppAD tape (benchmarks/nlp_export.cpp writes it as a CppAD JSON AD graph),
+/// which node gets which variables
+/// and data, and the linear assembly of constraints and objective from variables and node outputs.
+/// With Y_p = [y_p(0); ...; y_p(M_p - 1)] the stacked node outputs of phase p, y_p(j) = f_p(x[z_index_p(j)];
+/// dynamic_p(j)), and ye = e(x[endpoint_index]):
+///   g = sum over triplets of (row, column, value) of x (linear_x), Y_p (linear_y) and ye (linear_endpoint);
+///   objective = objective_y_p . Y_p + objective_endpoint . ye.
+struct NlpStructure {
+  struct Triplets {
+    std::vector<int> rows, cols;
+    std::vector<double> values;
+  };
+  struct PhaseTape {
+    const TapedFunction* function = nullptr;  ///< y = f(z; dynamic)
+    int inputs = 0, outputs = 0, nodes = 0;
+    std::vector<int> z_index;     ///< nodes x inputs (row-major): variables of each node
+    std::vector<double> dynamic;  ///< nodes x dynamic parameters (row-major)
+    int dynamics = 0;
+    Triplets linear_y;                ///< constraint rows from Y (column = j * outputs + r)
+    std::vector<double> objective_y;  ///< nodes * outputs
+  };
+  int variables = 0, constraints = 0;
+  std::vector<PhaseTape> phases;
+  Triplets linear_x;
+  const TapedFunction* endpoint = nullptr;  ///< null when the problem has no endpoint function
+  std::vector<int> endpoint_index;
+  Triplets linear_endpoint;
+  std::vector<double> objective_endpoint;
 };
 
 class Transcription final : public SparseNlp {
@@ -113,6 +145,8 @@ class Transcription final : public SparseNlp {
   const ScalingReport& scaling() const;
   /// Warnings from building the guess (missing/ignored columns) and scaling.
   const std::vector<std::string>& warnings() const;
+  /// The problem for another modelling tool (see NlpStructure); bounds, start and scaling as above.
+  NlpStructure structure() const;
   /// Set the starting point (e.g. a previous iterate of the same transcription).
   void setInitialPoint(const Eigen::VectorXd& x);
 
