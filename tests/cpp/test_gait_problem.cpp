@@ -132,7 +132,7 @@ TEST_CASE("every configuration builds: variables and constraints are named and c
 TEST_CASE("GRF as controls: horizontal GRF controls tied to the contact model, which the guess satisfies") {
   for (const char* dimension : {"2d", "2.5d", "3d"}) {
     CAPTURE(dimension);
-    const bool planar = std::string(dimension) != "3d";  // no lateral pelvis translation below 3D
+    const bool planar = std::string(dimension) == "2d";  // 2.5D arms move the crutches laterally
     const auto g =
         gait::buildGaitProblem(config(std::string("[model]\ndimension = \"") + dimension +
                                       "\"\n[contact]\ngrf = \"controls\"\n[mesh]\nintervals = 8\n"));

@@ -1,6 +1,9 @@
 #include "crutchgait/gait/contact_set.hpp"
 
+#include <cmath>
 #include <stdexcept>
+
+#include "crutchgait/multibody.hpp"
 
 namespace crutchgait::gait {
 
@@ -33,6 +36,18 @@ std::vector<ContactSphere> spheresOn(const multibody::Model& model, const std::v
 }
 
 }  // namespace
+
+bool isSagittal(const multibody::Model& model) {
+  multibody::Data<double> data(model);
+  const Eigen::VectorXd q = model.defaultConfiguration();
+  for (int i = 0; i < model.nq(); ++i) {
+    const Eigen::VectorXd unit = Eigen::VectorXd::Unit(model.nq(), i);  // velocity = column i of J
+    multibody::forwardKinematics<double>(model, data, q, unit, Eigen::VectorXd::Zero(model.nq()));
+    for (int p = 0; p < static_cast<int>(model.points().size()); ++p)
+      if (std::abs(multibody::pointVelocity<double>(model, data, p).z()) > 1e-12) return false;
+  }
+  return true;
+}
 
 ContactSet contactSetFor(const multibody::Model& model, const std::string& injured_side,
                          const ContactConfig& config) {

@@ -321,7 +321,7 @@ std::vector<int> sphereContacts(const ContactSet& set) {
 }
 
 bool planar(const multibody::Model& model) {
-  return !model.hasCoordinate("pelvis_tz");
+  return isSagittal(model);
 }
 
 PathLayout declarePathConstraints(GaitProblem& g, ocp::Phase& phase) {
@@ -524,7 +524,8 @@ void addGaitNodeFunction(GaitProblem& g, ocp::Phase& phase, const PathLayout& p,
       const auto& tl = n.contact.application[sl];
       out.path[p.symmetry] = tr.x() - tl.x();
       out.path[p.symmetry + 1] = (n.contact.clearance[sr] - n.contact.clearance[sl]);
-      const AD pelvis_z = n.q[model.coordinateIndex("pelvis_tz")];
+      // The body midline: the pelvis' lateral position (3D), or z = 0 (2.5D: no lateral pelvis motion).
+      const AD pelvis_z = model.hasCoordinate("pelvis_tz") ? n.q[model.coordinateIndex("pelvis_tz")] : AD(0);
       out.path[p.lateral] = tr.z() - pelvis_z;
       out.path[p.lateral + 1] = pelvis_z - tl.z();
     }

@@ -40,6 +40,12 @@ struct ContactSet {
   int index(const std::string& name) const;  ///< throws naming the valid contacts
 };
 
+/// True when every named point of the model moves in the sagittal (x-y) plane only (the 2D models): then
+/// both crutches share one plane and there is no lateral force or slip to constrain. Decided from the
+/// exact point velocities of each coordinate at the default configuration (2.5D arms and 3D pelvises move
+/// points laterally).
+bool isSagittal(const multibody::Model& model);
+
 /// Finds the feet and crutches of a crutch-gait model (throws naming what is missing).
 ContactSet contactSetFor(const multibody::Model& model, const std::string& injured_side,
                          const ContactConfig& config);
