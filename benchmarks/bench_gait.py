@@ -6,7 +6,7 @@ status, iterations, wall time against its target, the share of NLP evaluations (
 in the solve, peak memory (RSS) against its limit, the objective, the peak vertical force per foot and
 crutch in body weights, and the physics checks of the solution. Then the loads against the reference
 (design section 8): swing-through ~0.6 BW per crutch and ~1.1 BW under the healthy foot; three-point
-(60 kg) ~200 N on the crutches and ~200 N on the feet at the same time.
+(60 kg) ~200 N per crutch and ~200 N on the feet at the same time, a little over body weight in total.
 
 Run:   python benchmarks/bench_gait.py [--only NAME ...] [--quick] [--keep DIR]
        (--quick: the 2D cases only; --keep: leave the result folders in DIR)
@@ -116,10 +116,11 @@ def reference_line(case: Case, result: dict) -> str:
     if not swing.any():
         return "three-point: the healthy foot never leaves the ground"
     return (
-        f"healthy-foot swing: crutches {crutches[swing].mean():.0f} N, injured foot "
+        f"healthy-foot swing: per crutch {crutches[swing].mean() / 2:.0f} N, injured foot "
         f"{fy[injured_name][swing].mean():.0f} N, "
         f"together {(crutches + fy[injured_name])[swing].mean():.0f} N "
-        f"(ref ~200 N + ~200 N for 60 kg); peak per crutch {crutch:.2f} BW, healthy foot {healthy:.2f} BW"
+        f"(ref for 60 kg: ~200 N per crutch and ~200 N on the feet, a little over BW in total); "
+        f"peak per crutch {crutch:.2f} BW, healthy foot {healthy:.2f} BW"
     )
 
 

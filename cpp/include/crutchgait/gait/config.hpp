@@ -50,7 +50,7 @@ struct ContactConfig {
   double foot_stiffness = 1.0e6;  ///< N/m^2, Hunt-Crossley plane-strain modulus
   double foot_dissipation = 2.0;  ///< s/m
   double foot_friction = 0.8;     ///< dynamic friction coefficient
-  double foot_friction_transition = 0.1;  ///< m/s, slip speed where friction saturates (gait2d: 0.1)
+  double foot_friction_transition = 0.07;  ///< m/s, slip speed where friction saturates
   double crutch_stiffness = 45000.0;      ///< N/m^1.5
   double crutch_damping = 50000.0;        ///< N s/m^2.5
 };
