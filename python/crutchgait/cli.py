@@ -178,7 +178,7 @@ def build_parser() -> argparse.ArgumentParser:
     plot.add_argument("--format", nargs="+", default=["png", "pdf"], choices=["png", "pdf", "svg"])
     plot.set_defaults(run=_plot)
 
-    anim = sub.add_parser("animate", help="stick-figure animation (GIF, MP4 if ffmpeg) and a frame strip")
+    anim = sub.add_parser("animate", help="stick-figure animation (GIF and MP4) and a frame strip")
     anim.add_argument("result_dir")
     anim.add_argument("-o", "--output", help="output folder (default: RESULT_DIR)")
     anim.add_argument("--fps", type=int, default=20)

@@ -4,9 +4,11 @@
 // for its parent and child frames; its steps are mapped onto OpenSim's SpatialTransform, which applies up to
 // three rotations (each about an axis of the frame reached by the previous one) followed by up to three
 // translations along axes of the joint's parent frame. A step sequence fits when every coordinate-driven
-// rotation comes after every translation that is driven or sits between driven steps; locked steps become
-// Constant functions, and locked steps before the first or after the last driven step are folded into the
-// offset frames. Coordinates carry their ranges and defaults; named points become Markers.
+// rotation comes after every translation that is driven or sits between driven steps. A locked rotation
+// between driven steps moves behind the last driven rotation (the later axes turned to match: exact) and
+// into the child offset frame, because Simbody leaves Constant rotation angles out of its velocity
+// Jacobian; locked translations between driven steps become Constant functions; locked steps before the
+// first or after the last driven step are folded into the offset frames. Coordinates carry their ranges and defaults; named points become Markers.
 #pragma once
 
 #include <stdexcept>
