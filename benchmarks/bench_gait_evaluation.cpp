@@ -49,6 +49,12 @@ void profile(const std::string& path) {
       millisecondsPerCall([&] { bump(), t.hessianValues(xp.data(), 1.0, lambda.data(), hes.data()); });
   std::printf("%s: %d variables, %d constraints, %zu Jacobian / %zu Hessian nonzeros, %d nodes\n",
               path.c_str(), n, m, jac.size(), hes.size(), gp->mesh.collocationPoints());
+  const auto structure = t.structure();
+  const auto& tape = *structure.phases[0].function;
+  std::printf(
+      "  node tape: %d inputs, %d outputs, %zu operations; gradient tape %zu operations; %zu Hessian "
+      "entries per node\n",
+      tape.inputs(), tape.outputs(), tape.tapeSize(), tape.gradientTapeSize(), tape.hessianRows().size());
   std::printf(
       "  per call [ms]: objective %.2f  gradient %.2f  constraints %.2f  jacobian %.2f  hessian %.2f\n", f_ms,
       grad_ms, g_ms, jac_ms, hes_ms);

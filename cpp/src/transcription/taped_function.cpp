@@ -1,8 +1,22 @@
 #include "crutchgait/transcription/taped_function.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace crutchgait::transcription {
+
+namespace {
+
+/// Directions per forward sweep of a sparse Jacobian: all at once while the sweep's Taylor coefficients
+/// (operations x directions x 8 bytes) fit in a few MB of cache. Larger sweeps became memory-bound: the 3D
+/// Hessian took 1447 ms per evaluation with all 169 directions at once, 529 ms with 32 per sweep.
+std::size_t directionsPerSweep(std::size_t operations, std::size_t inputs) {
+  constexpr std::size_t kCacheBytes = 4u << 20;
+  const std::size_t fitting = kCacheBytes / (8 * std::max<std::size_t>(operations, 1));
+  return std::clamp<std::size_t>(fitting, 8, std::max<std::size_t>(inputs, 1));
+}
+
+}  // namespace
 
 TapedFunction::TapedFunction(const Recorder& record, const Eigen::VectorXd& z, const Eigen::VectorXd& dynamic,
                              int outputs)
@@ -97,7 +111,8 @@ void TapedFunction::reverseGradient(const double* w, double* grad) {
 void TapedFunction::jacobian(const double* z, double* values) {
   z_.assign(z, z + inputs_);
   if (jac_subset_.nnz() == 0) return;
-  fun_.sparse_jac_for(inputs_, z_, jac_subset_, jac_pattern_, "cppad", jac_work_);
+  fun_.sparse_jac_for(directionsPerSweep(fun_.size_op(), inputs_), z_, jac_subset_, jac_pattern_, "cppad",
+                      jac_work_);
   std::copy(jac_subset_.val().begin(), jac_subset_.val().end(), values);
 }
 
@@ -109,7 +124,8 @@ void TapedFunction::hessian(const double* z, const double* w, double* values) {
   }
   std::copy(z, z + inputs_, zw_.begin());
   std::copy(w, w + outputs_, zw_.begin() + inputs_);
-  gradient_fun_.sparse_jac_for(inputs_, zw_, hes_subset_, hes_pattern_, "cppad", hes_work_);
+  gradient_fun_.sparse_jac_for(directionsPerSweep(gradient_fun_.size_op(), inputs_), zw_, hes_subset_,
+                               hes_pattern_, "cppad", hes_work_);
   std::copy(hes_subset_.val().begin(), hes_subset_.val().end(), values);
 }
 

@@ -41,6 +41,7 @@ class TapedFunction {
   const std::vector<std::size_t>& hessianRows() const { return hes_subset_.row(); }
   const std::vector<std::size_t>& hessianCols() const { return hes_subset_.col(); }
   std::size_t tapeSize() const { return fun_.size_op(); }
+  std::size_t gradientTapeSize() const { return gradient_fun_.size_op(); }
   /// The recorded function (e.g. for CppAD's to_json, which lives in cppad_lib: not linked here).
   CppAD::ADFun<double>& recording() const { return const_cast<CppAD::ADFun<double>&>(fun_); }
 
