@@ -83,8 +83,8 @@ TEST_CASE("each kind of mistake gives its exact error") {
        "run.toml: mesh.intervalls: unknown key (did you mean 'mesh.intervals'?); valid keys here: 'degree', "
        "'intervals'"},
       {"[objective]\nzzz = 1.0\n",
-       "run.toml: objective.zzz: unknown key; valid keys here: 'accelerations', 'effort', 'grf_rate', "
-       "'jerk', 'joint_power', 'residuals'"},
+       "run.toml: objective.zzz: unknown key; valid keys here: 'accelerations', 'effort', 'foot_slip', "
+       "'grf_rate', 'jerk', 'joint_power', 'residuals'"},
       // wrong types
       {"[gait]\nstride = \"long\"\n", "run.toml: gait.stride: expected a number, got the string 'long'"},
       {"[mesh]\nintervals = 50.5\n", "run.toml: mesh.intervals: expected an integer, got 50.5"},

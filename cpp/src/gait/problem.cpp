@@ -442,7 +442,7 @@ void setScheduleBounds(const GaitProblem& g, const PathLayout& p, ocp::Phase& ph
 }
 
 struct ObjectiveLayout {
-  int effort, accelerations, residuals, grf_rate, jerk, joint_power;
+  int effort, accelerations, residuals, grf_rate, jerk, joint_power, foot_slip;
 };
 
 ObjectiveLayout declareObjective(GaitProblem& g, ocp::Phase& phase) {
@@ -455,6 +455,7 @@ ObjectiveLayout declareObjective(GaitProblem& g, ocp::Phase& phase) {
   o.grf_rate = phase.declareIntegral("grf_rate", w.grf_rate * per_distance);
   o.jerk = phase.declareIntegral("jerk", w.jerk * per_distance);
   o.joint_power = phase.declareIntegral("joint_power", w.joint_power * per_distance);
+  o.foot_slip = phase.declareIntegral("foot_slip", w.foot_slip * per_distance);
   return o;
 }
 
@@ -554,6 +555,17 @@ void addGaitNodeFunction(GaitProblem& g, ocp::Phase& phase, const PathLayout& p,
     out.integrands[o.grf_rate] = grf_rate;
     out.integrands[o.jerk] = jerk;
     out.integrands[o.joint_power] = power;
+    // Creep of the loaded foot spheres, (F_y / BW) (v_slip / v_transition)^2: smooth, zero in swing.
+    AD creep(0);
+    for (int c = 0, sphere = 0; c < nc; ++c)
+      for (size_t k = 0; k < g.contacts.contacts[c].spheres.size(); ++k, ++sphere) {
+        if (g.contacts.contacts[c].kind != "foot") continue;
+        const auto& v = n.contact.contact_point_velocity[sphere];
+        const double v_t = g.contacts.foot.transition_velocity;
+        creep += n.contact.external[sphere].force.y() / g.body_weight * (v.x() * v.x() + v.z() * v.z()) /
+                 (v_t * v_t);
+      }
+    out.integrands[o.foot_slip] = creep;
   });
 }
 

@@ -15,6 +15,9 @@ nlp::IpoptOptions ipoptOptionsFor(const GaitConfig& config) {
   o.set("hessian_approximation", config.solver.hessian);
   o.set("print_level", config.solver.print_level);
   o.set("mu_strategy", "adaptive");
+  // The adaptive strategy raised the barrier parameter to 1e4 in the first iterations of the 2.5D jerk case
+  // and then needed 40 iterations of Hessian regularization up to 1e10 (645 s); capped at 1: 75 s.
+  o.set("mu_max", 1.0);
   for (const auto& [name, value] : config.solver.ipopt)
     std::visit([&o, &name](const auto& v) { o.set(name, v); }, value);
   return o;

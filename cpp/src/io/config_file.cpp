@@ -342,6 +342,10 @@ const std::vector<Field>& fields() {
         numberField(
             "objective.grf_rate", [](auto& c) -> auto& { return c.objective.grf_rate; }, 0.0, 1e9, false,
             "Weight of the rate of vertical contact forces^2 (against impact spikes)."),
+        numberField(
+            "objective.foot_slip", [](auto& c) -> auto& { return c.objective.foot_slip; }, 0.0, 1e9, false,
+            "Weight of the foot spheres' slip speed^2, each weighted by its vertical force in body weights "
+            "(against stance creep of the smooth friction law)."),
         stringField(
             "guess.type", [](auto& c) -> auto& { return c.guess.type; }, {"parametric", "solution", "motion"},
             "parametric: built-in crutch-gait guess; solution: a previous result (any mesh); motion: a "

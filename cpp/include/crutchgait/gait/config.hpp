@@ -51,8 +51,8 @@ struct ContactConfig {
   double foot_dissipation = 2.0;  ///< s/m
   double foot_friction = 0.8;     ///< dynamic friction coefficient
   double foot_friction_transition = 0.07;  ///< m/s, slip speed where friction saturates
-  double crutch_stiffness = 45000.0;      ///< N/m^1.5
-  double crutch_damping = 50000.0;        ///< N s/m^2.5
+  double crutch_stiffness = 45000.0;       ///< N/m^1.5
+  double crutch_damping = 50000.0;         ///< N s/m^2.5
 };
 
 struct MeshConfig {
@@ -68,6 +68,7 @@ struct ObjectiveConfig {
   double accelerations = 1e-3;  ///< qddot^2
   double residuals = 1.0;       ///< residual actuators^2
   double grf_rate = 1e-3;       ///< rate of the vertical contact forces^2, against impact spikes
+  double foot_slip = 1.0;       ///< load-weighted slip speed^2 of the foot spheres, against stance creep
 };
 
 struct GuessConfig {
