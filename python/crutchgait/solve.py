@@ -52,7 +52,8 @@ def solve(
 
         plot_all(result, Path(summary["folder"]) / "plots")
     if cfg.output.animation if animation is None else animation:
-        from .animation import animate
+        from .animation import animate, frame_strip
 
         animate(result, summary["folder"], formats=("gif", "mp4"))
+        frame_strip(result)  # frames.png, for reports
     return result

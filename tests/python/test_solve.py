@@ -25,6 +25,12 @@ def test_solve_writes_a_complete_result_even_when_stopped_early(tmp_path):
     )
 
 
+def test_a_solve_writes_its_animation_and_frame_strip(tmp_path):
+    result = crutchgait.solve(SHORT, tmp_path / "run", progress=False, plots=False)
+    for name in ("animation.gif", "animation.mp4", "frames.png"):
+        assert (result.path / name).stat().st_size > 0, name
+
+
 def test_a_result_folder_is_never_overwritten_silently(tmp_path):
     first = crutchgait.solve(SHORT, tmp_path / "run", progress=False, plots=False, animation=False)
     second = crutchgait.solve(SHORT, tmp_path / "run", progress=False, plots=False, animation=False)
