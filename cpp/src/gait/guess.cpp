@@ -153,7 +153,7 @@ CycleMotion parametricMotion(const GaitProblem& g) {
   const multibody::Model& m = *g.model;
   const PointInverseKinematics ik(m);
   const double stride = g.config.gait.stride;
-  const bool planar = isSagittal(m);
+  const bool planar = g.sagittal;
   const std::string inj = g.config.gait.injured_side == "right" ? "_r" : "_l";
 
   Eigen::VectorXd reference = m.defaultConfiguration();

@@ -49,8 +49,8 @@ struct SlipMeter {
   double speed() const { return load > 0.0 ? weighted_speed / load : 0.0; }
 };
 
-void kinematicChecks(const GaitResult& r, const PhysicsTolerances& tol, std::vector<PhysicsCheck>& out) {
-  const multibody::Model model(r.model);
+void kinematicChecks(const GaitResult& r, const multibody::Model& model, const PhysicsTolerances& tol,
+                     std::vector<PhysicsCheck>& out) {
   multibody::Data<double> data(model);
   const ContactSet set = contactSetFor(model, r.config.gait.injured_side, r.config.contact);
   const Eigen::Index n = r.time.size();
@@ -107,7 +107,8 @@ void kinematicChecks(const GaitResult& r, const PhysicsTolerances& tol, std::vec
   }
 }
 
-void actuatorChecks(const GaitResult& r, const PhysicsTolerances& tol, std::vector<PhysicsCheck>& out) {
+void actuatorChecks(const GaitResult& r, const multibody::Model& model, const PhysicsTolerances& tol,
+                    std::vector<PhysicsCheck>& out) {
   // Dynamics hold at the collocation points: every state node but the last.
   const Eigen::Index rows = r.time.size() - 1;
   const Eigen::MatrixXd gap =
@@ -115,7 +116,6 @@ void actuatorChecks(const GaitResult& r, const PhysicsTolerances& tol, std::vect
   out.push_back({"inverse_dynamics_equals_actuators",
                  "largest |tau_ID - tau_actuator| at the collocation points",
                  gap.size() ? gap.maxCoeff() : 0.0, tol.torque_gap_nm, "N m"});
-  const multibody::Model model(r.model);
   double excess = 0.0;
   for (size_t j = 0; j < r.residuals.names.size(); ++j) {
     const auto& coordinate = model.coordinates()[model.coordinateIndex(r.residuals.names[j])];
@@ -135,9 +135,10 @@ void actuatorChecks(const GaitResult& r, const PhysicsTolerances& tol, std::vect
 std::vector<PhysicsCheck> physicsChecks(const GaitResult& result, const PhysicsTolerances& tolerances) {
   std::vector<PhysicsCheck> checks;
   if (result.time.size() < 2) return checks;
+  const multibody::Model model(result.model);
   forceBalance(result, tolerances, checks);
-  kinematicChecks(result, tolerances, checks);
-  actuatorChecks(result, tolerances, checks);
+  kinematicChecks(result, model, tolerances, checks);
+  actuatorChecks(result, model, tolerances, checks);
   return checks;
 }
 

@@ -320,10 +320,6 @@ std::vector<int> sphereContacts(const ContactSet& set) {
   return out;
 }
 
-bool planar(const multibody::Model& model) {
-  return isSagittal(model);
-}
-
 PathLayout declarePathConstraints(GaitProblem& g, ocp::Phase& phase) {
   const multibody::Model& model = *g.model;
   const auto& coords = model.coordinates();
@@ -357,7 +353,7 @@ PathLayout declarePathConstraints(GaitProblem& g, ocp::Phase& phase) {
         mag[std::string("grf") + axis + c.name] = g.body_weight;
       }
   p.clearance = static_cast<int>(phase.pathConstraints().size());
-  const bool mirrored = planar(model);
+  const bool mirrored = g.sagittal;
   const std::vector<int> owner = sphereContacts(g.contacts);
   std::vector<std::pair<int, ContactSphere>> kept;
   for (int sphere = 0; sphere < static_cast<int>(owner.size()); ++sphere) {
@@ -389,7 +385,7 @@ PathLayout declarePathConstraints(GaitProblem& g, ocp::Phase& phase) {
       mag[name] = 0.1;
     }
   p.symmetry = static_cast<int>(phase.pathConstraints().size());
-  if (planar(model)) {
+  if (g.sagittal) {
     // Both crutches in one plane: without this one crutch takes ~1 BW and the other ~0.1 BW (design s. 9).
     for (const char* c : {"arm_flex", "elbow_flex"})
       phase.declarePathConstraint(std::string("crutch_symmetry_") + c, Bounds::fixed(0.0));
@@ -679,10 +675,11 @@ std::unique_ptr<GaitProblem> buildGaitProblem(const GaitConfig& config, const st
   g.body_weight = (model.totalMass() - crutch_mass) * gravity;
   g.duration = config.gait.stride / config.gait.speed;
   g.torque_scale = 0.1 * g.body_weight;  // BW x 0.1 m: about 60 N m for 60 kg
+  g.sagittal = isSagittal(model);
   for (int i = 0; i < model.nq(); ++i) (isRoot(model.coordinates()[i]) ? g.root : g.actuated).push_back(i);
   g.layout = layoutFor(config.actuation.type, model.nq(), static_cast<int>(g.actuated.size()),
                        static_cast<int>(g.contacts.contacts.size()), static_cast<int>(g.root.size()),
-                       config.contact.grf == "controls", planar(model));
+                       config.contact.grf == "controls", g.sagittal);
   if (config.actuation.type == "mtg") g.mtg = mtgPairsFor(g, base_dir);
 
   ocp::Phase& phase = g.ocp.addPhase("cycle");

@@ -46,6 +46,7 @@ struct GaitProblem {
   double system_weight = 0.0;         ///< N, body plus crutches
   double duration = 0.0;              ///< s, stride / speed
   double torque_scale = 0.0;          ///< N m, normalizes the effort term
+  bool sagittal = false;              ///< isSagittal(model): 2D, both crutches in one plane
 
   ocp::Problem ocp;
   transcription::Mesh mesh;

@@ -79,7 +79,7 @@ struct NlpStructure {
     std::vector<double> values;
   };
   struct PhaseTape {
-    const TapedFunction* function = nullptr;  ///< y = f(z; dynamic)
+    const TapedFunction* function = nullptr;  ///< y = f(z; dynamic), owned by the Transcription
     int inputs = 0, outputs = 0, nodes = 0;
     std::vector<int> z_index;     ///< nodes x inputs (row-major): variables of each node
     std::vector<double> dynamic;  ///< nodes x dynamic parameters (row-major)
