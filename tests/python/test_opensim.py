@@ -97,6 +97,30 @@ def _matrix(m) -> np.ndarray:
     return np.array([[m.get(i, j) for j in range(3)] for i in range(3)])
 
 
+def _assert_same_poses(model, state, ours, q, where: str) -> None:
+    """Body origins and rotations and marker positions in OpenSim's realized `state` equal ours at q."""
+    poses = ours.forward_kinematics(q)
+    for body in model.getBodySet():
+        pose = body.getTransformInGround(state)
+        np.testing.assert_allclose(
+            pose.p().to_numpy(),
+            poses[body.getName()]["position"],
+            rtol=0,
+            atol=POSITION_TOLERANCE,
+            err_msg=f"{where}: {body.getName()} origin",
+        )
+        np.testing.assert_allclose(_matrix(pose.R()), poses[body.getName()]["rotation"], rtol=0, atol=1e-12)
+    points = ours.point_positions(q)
+    for marker in model.getMarkerSet():
+        np.testing.assert_allclose(
+            marker.getLocationInGround(state).to_numpy(),
+            points[marker.getName()],
+            rtol=0,
+            atol=POSITION_TOLERANCE,
+            err_msg=f"{where}: marker {marker.getName()}",
+        )
+
+
 def test_every_storage_file_reads_in_opensim_with_our_labels_and_values(folder):
     expected = _expected_columns(folder)
     files = sorted(p.name for p in folder.iterdir() if p.suffix in (".sto", ".mot"))
@@ -181,28 +205,7 @@ def test_osim_model_with_the_motion_applied_matches_our_kinematics(folder):
         for name, value in zip(labels, _row(motion, int(k)), strict=True):
             coordinates.get(name).setValue(state, value, False)
         model.realizePosition(state)
-        poses = ours.forward_kinematics(q_ours[k])
-        for body in model.getBodySet():
-            pose = body.getTransformInGround(state)
-            np.testing.assert_allclose(
-                pose.p().to_numpy(),
-                poses[body.getName()]["position"],
-                rtol=0,
-                atol=POSITION_TOLERANCE,
-                err_msg=f"frame {k}: {body.getName()} origin",
-            )
-            np.testing.assert_allclose(
-                _matrix(pose.R()), poses[body.getName()]["rotation"], rtol=0, atol=1e-12
-            )
-        points = ours.point_positions(q_ours[k])
-        for marker in model.getMarkerSet():
-            np.testing.assert_allclose(
-                marker.getLocationInGround(state).to_numpy(),
-                points[marker.getName()],
-                rtol=0,
-                atol=POSITION_TOLERANCE,
-                err_msg=f"frame {k}: marker {marker.getName()}",
-            )
+        _assert_same_poses(model, state, ours, q_ours[k], f"frame {k}")
         np.testing.assert_allclose(
             model.calcMassCenterPosition(state).to_numpy(),
             ours.center_of_mass(q_ours[k]),
@@ -341,24 +344,9 @@ def test_exported_joints_move_as_ours_in_opensim(name, tmp_path):
             coordinates.get(coordinate).setValue(state, q[i], False)
             coordinates.get(coordinate).setSpeedValue(state, qd[i])
         model.realizeVelocity(state)
-        poses = ours.forward_kinematics(q)
-        for body in model.getBodySet():
-            pose = body.getTransformInGround(state)
-            np.testing.assert_allclose(
-                pose.p().to_numpy(), poses[body.getName()]["position"], rtol=0, atol=POSITION_TOLERANCE
-            )
-            np.testing.assert_allclose(
-                _matrix(pose.R()), poses[body.getName()]["rotation"], rtol=0, atol=1e-12
-            )
-        points = ours.point_positions(q)
+        _assert_same_poses(model, state, ours, q, "random state")
         velocities = ours.point_velocities(q, qd)
         for marker in model.getMarkerSet():
-            np.testing.assert_allclose(
-                marker.getLocationInGround(state).to_numpy(),
-                points[marker.getName()],
-                rtol=0,
-                atol=POSITION_TOLERANCE,
-            )
             # OpenSim's velocities come from its mobilizer's own Jacobian, not from the positions.
             np.testing.assert_allclose(
                 marker.getVelocityInGround(state).to_numpy(), velocities[marker.getName()], rtol=0, atol=1e-9

@@ -243,9 +243,9 @@ void useGrfVariables(const GaitProblem& g, const ocp::NodeInput<AD>& in, Contact
   int sphere = 0;
   for (size_t c = 0; c < g.contacts.contacts.size(); ++c) {
     const int k = static_cast<int>(c);
-    multibody::Vector3<AD> variables(in.u[l.grf_x + k], in.x[l.grf_state + k],
-                                     l.grf_z >= 0 ? in.u[l.grf_z + k] : AD(0));
-    if (l.grf_z < 0) variables.z() = contact.resultant[c].z();  // planar: no lateral force variable
+    // Planar models have no lateral force variable: the law's (zero) lateral force stays.
+    const multibody::Vector3<AD> variables(in.u[l.grf_x + k], in.x[l.grf_state + k],
+                                           l.grf_z >= 0 ? in.u[l.grf_z + k] : contact.resultant[c].z());
     const int spheres = static_cast<int>(g.contacts.contacts[c].spheres.size());
     const multibody::Vector3<AD> share = (variables - contact.resultant[c]) / static_cast<double>(spheres);
     for (int s = 0; s < spheres; ++s, ++sphere) contact.external[sphere].force += share;
