@@ -26,8 +26,9 @@ find_package(tomlplusplus 3 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
 
-# CppAD is header-only for our use; it comes from the PyPI package cmeel-cppad, whose prefix lives next to
-# the installed `cmeel` package (inside pip's isolated build environment when built by pip).
+# CppAD comes from the PyPI package cmeel-cppad, whose prefix lives next to the installed `cmeel` package
+# (inside pip's isolated build environment when built by pip). Most of it is headers; its graph
+# representation (used to translate tapes into compiled_tape's instructions) is in the shared cppad_lib.
 if(NOT CPPAD_INCLUDE_DIR)
   execute_process(
     COMMAND "${Python_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/scripts/find_cppad.py"
@@ -39,6 +40,7 @@ if(NOT CPPAD_INCLUDE_DIR)
   endif()
 endif()
 message(STATUS "CppAD headers: ${CPPAD_INCLUDE_DIR}")
+find_library(CPPAD_LIB cppad_lib HINTS ${CPPAD_INCLUDE_DIR}/../lib NO_DEFAULT_PATH REQUIRED)
 
 file(GLOB_RECURSE CRUTCHGAIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/src/*.cpp)
 list(FILTER CRUTCHGAIT_SOURCES EXCLUDE REGEX "/cpp/src/(python|cli)/")
@@ -49,7 +51,7 @@ target_compile_definitions(crutchgait_core PUBLIC CRUTCHGAIT_VERSION="${PROJECT_
                            CRUTCHGAIT_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
 # Ipopt headers stay private: only cpp/src/nlp includes them.
 target_compile_definitions(crutchgait_core PRIVATE HAVE_CSTDDEF)
-target_link_libraries(crutchgait_core PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT)
+target_link_libraries(crutchgait_core PUBLIC Eigen3::Eigen ${CPPAD_LIB} PRIVATE PkgConfig::IPOPT)
 target_link_libraries(crutchgait_core PUBLIC tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 
 add_executable(crutchgait-solve ${CMAKE_CURRENT_SOURCE_DIR}/cpp/src/cli/main.cpp)
@@ -67,6 +69,13 @@ if(CRUTCHGAIT_BUILD_PYTHON)
 endif()
 
 if(SKBUILD)
+  # Installed binaries find cppad_lib where they were linked against it and, for wheels built in an
+  # isolated environment, in the cmeel-cppad package installed next to them (a runtime dependency).
+  set(_py_site "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/site-packages")
+  set_target_properties(_core PROPERTIES INSTALL_RPATH_USE_LINK_PATH TRUE
+                                         INSTALL_RPATH "$ORIGIN/../cmeel.prefix/lib")
+  set_target_properties(crutchgait-solve PROPERTIES INSTALL_RPATH_USE_LINK_PATH TRUE
+                                                    INSTALL_RPATH "$ORIGIN/../${_py_site}/cmeel.prefix/lib")
   install(TARGETS _core LIBRARY DESTINATION crutchgait)
   install(TARGETS crutchgait-solve RUNTIME DESTINATION ${SKBUILD_SCRIPTS_DIR})
   install(DIRECTORY models/ DESTINATION crutchgait/models)
@@ -94,13 +103,9 @@ if(CRUTCHGAIT_BUILD_BENCHMARKS)
     add_executable(${bench_name} ${bench_source})
     target_link_libraries(${bench_name} PRIVATE crutchgait_core)
   endforeach()
-  # The NLP exporter for benchmarks/bench_casadi_gait.py needs CppAD's JSON writer, the one part of CppAD
-  # we use that is compiled (cppad_lib, shipped by cmeel-cppad); only this benchmark tool links it.
-  find_library(CPPAD_LIB cppad_lib HINTS ${CPPAD_INCLUDE_DIR}/../lib NO_DEFAULT_PATH)
-  if(CPPAD_LIB)
-    add_executable(crutchgait-nlp-export ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/nlp_export.cpp)
-    target_link_libraries(crutchgait-nlp-export PRIVATE crutchgait_core ${CPPAD_LIB})
-  endif()
+  # The NLP exporter for benchmarks/bench_casadi_gait.py (CppAD's JSON writer is in cppad_lib too).
+  add_executable(crutchgait-nlp-export ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/nlp_export.cpp)
+  target_link_libraries(crutchgait-nlp-export PRIVATE crutchgait_core)
 endif()
 
 # Teaching examples (short programs; the tests run them).

@@ -52,14 +52,39 @@ void profile(const std::string& path) {
   const auto structure = t.structure();
   const auto& tape = *structure.phases[0].function;
   std::printf(
-      "  node tape: %d inputs, %d outputs, %zu operations; gradient tape %zu operations; %zu Hessian "
-      "entries per node\n",
-      tape.inputs(), tape.outputs(), tape.tapeSize(), tape.gradientTapeSize(), tape.hessianRows().size());
+      "  node tape: %d inputs, %d outputs, %zu operations; Jacobian: %zu colours, tape %zu operations; "
+      "Hessian: %zu colours, tape %zu operations, %zu entries per node\n",
+      tape.inputs(), tape.outputs(), tape.tapeSize(), tape.jacobianColors(), tape.jacobianTapeSize(),
+      tape.hessianColors(), tape.hessianTapeSize(), tape.hessianRows().size());
   std::printf(
       "  per call [ms]: objective %.2f  gradient %.2f  constraints %.2f  jacobian %.2f  hessian %.2f\n", f_ms,
       grad_ms, g_ms, jac_ms, hes_ms);
   std::printf("  per iteration (f + grad + g + jac + hess) %.1f ms\n",
               f_ms + grad_ms + g_ms + jac_ms + hes_ms);
+  // One node's tape alone (the time of each call is the one that grows with the tape).
+  auto& node = const_cast<transcription::TapedFunction&>(tape);
+  const auto& phase = structure.phases[0];
+  Eigen::VectorXd z(node.inputs()), dynamic(node.dynamics()),
+      weights = Eigen::VectorXd::Constant(node.outputs(), 0.1);
+  for (int i = 0; i < node.inputs(); ++i) z[i] = x[phase.z_index[static_cast<std::size_t>(i)]];
+  for (int i = 0; i < node.dynamics(); ++i) dynamic[i] = phase.dynamic[static_cast<std::size_t>(i)];
+  std::vector<double> y(node.outputs()), node_jac(node.jacobianRows().size()),
+      node_hes(node.hessianRows().size());
+  const double dyn_us = 1e3 * millisecondsPerCall([&] { dynamic[0] += 1e-15, node.setDynamic(dynamic); });
+  const double val_us = 1e3 * millisecondsPerCall([&] { z[0] += 1e-15, node.values(z.data(), y.data()); });
+  const double jac_us =
+      1e3 * millisecondsPerCall([&] { z[0] += 1e-15, node.jacobian(z.data(), node_jac.data()); });
+  const double hes_us = 1e3 * millisecondsPerCall([&] {
+                          z[0] += 1e-15, node.hessian(z.data(), weights.data(), node_hes.data());
+                        });
+  const double dyn_hes_us = 1e3 * millisecondsPerCall([&] {
+                              dynamic[0] += 1e-15, node.setDynamic(dynamic),
+                                  node.hessian(z.data(), weights.data(), node_hes.data());
+                            });
+  std::printf(
+      "  per node [us]: set dynamic %.1f  values %.1f  jacobian %.1f  hessian %.1f  (set dynamic + hessian "
+      "%.1f)\n",
+      dyn_us, val_us, jac_us, hes_us, dyn_hes_us);
 }
 
 }  // namespace

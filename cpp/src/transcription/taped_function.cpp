@@ -3,17 +3,45 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "crutchgait/transcription/coloring.hpp"
+
 namespace crutchgait::transcription {
 
 namespace {
 
-/// Directions per forward sweep of a sparse Jacobian: all at once while the sweep's Taylor coefficients
-/// (operations x directions x 8 bytes) fit in a few MB of cache. Larger sweeps became memory-bound: the 3D
-/// Hessian took 1447 ms per evaluation with all 169 directions at once, 529 ms with 32 per sweep.
-std::size_t directionsPerSweep(std::size_t operations, std::size_t inputs) {
-  constexpr std::size_t kCacheBytes = 4u << 20;
-  const std::size_t fitting = kCacheBytes / (8 * std::max<std::size_t>(operations, 1));
-  return std::clamp<std::size_t>(fitting, 8, std::max<std::size_t>(inputs, 1));
+using SizeVector = std::vector<std::size_t>;
+
+/// Conditional skips are a CppAD-sweep optimisation that its graph form (and so CompiledTape) has no
+/// operator for (CppAD's debug build asserts on them).
+const char* const kOptimizeOptions = "no_conditional_skip";
+
+SparsityPattern patternOf(const CppAD::sparse_rc<SizeVector>& rc) {
+  return {rc.nr(), rc.nc(), rc.row(), rc.col()};
+}
+
+/// Records, as a new function of `at` (inputs of `source`), the nonzeros of the derivative of `source`
+/// with respect to its first `compressed.color.size()` inputs: one multi-direction forward sweep with one
+/// constant 0/1 seed per colour, on AD<double>. Operations whose tangent is identically zero are never
+/// recorded, so the tape holds only the work the sparsity needs; optimize() then merges common terms.
+CppAD::ADFun<double> recordCompressedForward(const CppAD::ADFun<double>& source,
+                                             const CompressedPattern& compressed,
+                                             const std::vector<double>& at, const Eigen::VectorXd& dynamic) {
+  CppAD::ADFun<ADScalar, double> af = const_cast<CppAD::ADFun<double>&>(source).base2ad();
+  std::vector<ADScalar> ax(at.begin(), at.end()), adyn(dynamic.data(), dynamic.data() + dynamic.size());
+  CppAD::Independent(ax, adyn);
+  if (!adyn.empty()) af.new_dynamic(adyn);
+  af.Forward(0, ax);
+  const std::size_t r = std::max<std::size_t>(compressed.color_count, 1);
+  std::vector<ADScalar> seeds(ax.size() * r, ADScalar(0.0));
+  for (std::size_t j = 0; j < compressed.color.size(); ++j) seeds[r * j + compressed.color[j]] = 1.0;
+  const std::vector<ADScalar> columns = af.Forward(1, r, seeds);  // C(i, c) = columns[r * i + c]
+  std::vector<ADScalar> nonzeros(compressed.source_row.size());
+  for (std::size_t k = 0; k < nonzeros.size(); ++k)
+    nonzeros[k] = columns[r * compressed.source_row[k] + compressed.source_color[k]];
+  CppAD::ADFun<double> tape;
+  tape.Dependent(ax, nonzeros);
+  tape.optimize(kOptimizeOptions);
+  return tape;
 }
 
 }  // namespace
@@ -40,30 +68,30 @@ TapedFunction::TapedFunction(const Recorder& record, const Eigen::VectorXd& z, c
   }
   std::vector<ADScalar> ay(y.data(), y.data() + outputs);
   fun_.Dependent(az, ay);
-  fun_.optimize();
+  fun_.optimize(kOptimizeOptions);
 
-  findJacobianSparsity();
-  recordGradient(z, dynamic);
-  z_.resize(inputs_);
-  w_.resize(outputs_);
   zw_.resize(inputs_ + outputs_);
-  dyn_.resize(dynamics_);
+  dyn_.assign(dynamic.data(), dynamic.data() + dynamic.size());
+  values_ = CompiledTape(fun_);
+  recordJacobian(z, dynamic);
+  recordDerivativesOfGradient(z, dynamic);
 }
 
-void TapedFunction::findJacobianSparsity() {
-  // Forward mode always: CppAD evaluates all colours of a forward sparse Jacobian in one multi-direction
-  // sweep, which measured ~10x faster than one reverse sweep per colour on the gait tapes.
+void TapedFunction::recordJacobian(const Eigen::VectorXd& z, const Eigen::VectorXd& dynamic) {
   const std::size_t n = inputs_;
   CppAD::sparse_rc<SizeVector> identity(n, n, n);
   for (std::size_t k = 0; k < n; ++k) identity.set(k, k, k);
   fun_.for_jac_sparsity(identity, false, false, false, jac_pattern_);
-  jac_subset_ = CppAD::sparse_rcv<SizeVector, ValueVector>(jac_pattern_);
+  const CompressedPattern compressed = compressColumns(patternOf(jac_pattern_));
+  jacobian_colors_ = compressed.color_count;
+  CppAD::ADFun<double> tape =
+      recordCompressedForward(fun_, compressed, std::vector<double>(z.data(), z.data() + n), dynamic);
+  jacobian_ = CompiledTape(tape);
 }
 
-void TapedFunction::recordGradient(const Eigen::VectorXd& z, const Eigen::VectorXd& dynamic) {
-  // g(z, w) = d(w'f)/dz, recorded by running reverse mode of f on AD<double> (base2ad). The Hessian of w'f
-  // is then the sparse Jacobian dg/dz, again one multi-direction forward sweep, instead of CppAD's
-  // sparse_hes (a forward and a second-order reverse sweep per colour).
+void TapedFunction::recordDerivativesOfGradient(const Eigen::VectorXd& z, const Eigen::VectorXd& dynamic) {
+  // g(z, w) = d(w'f)/dz, recorded by running reverse mode of f on AD<double> (base2ad); the Hessian of w'f
+  // is its Jacobian dg/dz, compressed by a star colouring of the (symmetric) Hessian pattern.
   const std::size_t n = inputs_, m = outputs_;
   std::vector<ADScalar> azw(n + m, ADScalar(1.0)), adyn(dynamic.data(), dynamic.data() + dynamic.size());
   for (std::size_t k = 0; k < n; ++k) azw[k] = z[static_cast<Eigen::Index>(k)];
@@ -73,60 +101,48 @@ void TapedFunction::recordGradient(const Eigen::VectorXd& z, const Eigen::Vector
   af.Forward(0, std::vector<ADScalar>(azw.begin(), azw.begin() + static_cast<std::ptrdiff_t>(n)));
   const std::vector<ADScalar> gradient =
       af.Reverse(1, std::vector<ADScalar>(azw.begin() + static_cast<std::ptrdiff_t>(n), azw.end()));
-  gradient_fun_.Dependent(azw, gradient);
-  gradient_fun_.optimize();
+  CppAD::ADFun<double> gradient_fun;
+  gradient_fun.Dependent(azw, gradient);
+  gradient_fun.optimize(kOptimizeOptions);
+  gradient_ = CompiledTape(gradient_fun);
 
-  // Pattern: the union of every output's Hessian pattern (valid for any weights), as a Jacobian of g in
-  // its z columns.
+  // Pattern: the union of every output's Hessian pattern, valid for any weights.
   std::vector<bool> select_domain(n, true), select_range(m, true);
-  CppAD::sparse_rc<SizeVector> pattern;
-  fun_.for_hes_sparsity(select_domain, select_range, false, pattern);
-  hes_pattern_.resize(n, n + m, pattern.nnz());
-  for (std::size_t k = 0; k < pattern.nnz(); ++k) hes_pattern_.set(k, pattern.row()[k], pattern.col()[k]);
-  hes_subset_ = CppAD::sparse_rcv<SizeVector, ValueVector>(hes_pattern_);
+  fun_.for_hes_sparsity(select_domain, select_range, false, hes_pattern_);
+  const CompressedPattern compressed = compressSymmetric(patternOf(hes_pattern_));
+  hessian_colors_ = compressed.color_count;
+  std::vector<double> zw(n + m, 1.0);
+  std::copy(z.data(), z.data() + n, zw.begin());
+  CppAD::ADFun<double> tape = recordCompressedForward(gradient_fun, compressed, zw, dynamic);
+  hessian_ = CompiledTape(tape);
 }
 
 void TapedFunction::setDynamic(const Eigen::VectorXd& dynamic) {
   if (dynamic.size() != dynamics_)
     throw std::invalid_argument("taped function: " + std::to_string(dynamic.size()) +
                                 " dynamic parameters, expected " + std::to_string(dynamics_));
-  if (dynamics_ == 0) return;
-  for (int i = 0; i < dynamics_; ++i) dyn_[i] = dynamic[i];
-  fun_.new_dynamic(dyn_);
-  gradient_dynamic_current_ = false;  // updated when a Hessian needs it
+  dyn_.assign(dynamic.data(), dynamic.data() + dynamics_);
 }
 
 void TapedFunction::values(const double* z, double* y) {
-  z_.assign(z, z + inputs_);
-  y_ = fun_.Forward(0, z_);
-  std::copy(y_.begin(), y_.end(), y);
+  values_.evaluate(dynamicValues(), z, y);
 }
 
-void TapedFunction::reverseGradient(const double* w, double* grad) {
-  w_.assign(w, w + outputs_);
-  const ValueVector g = fun_.Reverse(1, w_);
-  std::copy(g.begin(), g.end(), grad);
+void TapedFunction::gradient(const double* z, const double* w, double* grad) {
+  std::copy(z, z + inputs_, zw_.begin());
+  std::copy(w, w + outputs_, zw_.begin() + inputs_);
+  gradient_.evaluate(dynamicValues(), zw_.data(), grad);
 }
 
 void TapedFunction::jacobian(const double* z, double* values) {
-  z_.assign(z, z + inputs_);
-  if (jac_subset_.nnz() == 0) return;
-  fun_.sparse_jac_for(directionsPerSweep(fun_.size_op(), inputs_), z_, jac_subset_, jac_pattern_, "cppad",
-                      jac_work_);
-  std::copy(jac_subset_.val().begin(), jac_subset_.val().end(), values);
+  if (!jac_pattern_.row().empty()) jacobian_.evaluate(dynamicValues(), z, values);
 }
 
 void TapedFunction::hessian(const double* z, const double* w, double* values) {
-  if (hes_subset_.nnz() == 0) return;
-  if (!gradient_dynamic_current_) {
-    gradient_fun_.new_dynamic(dyn_);
-    gradient_dynamic_current_ = true;
-  }
+  if (hes_pattern_.row().empty()) return;
   std::copy(z, z + inputs_, zw_.begin());
   std::copy(w, w + outputs_, zw_.begin() + inputs_);
-  gradient_fun_.sparse_jac_for(directionsPerSweep(gradient_fun_.size_op(), inputs_), zw_, hes_subset_,
-                               hes_pattern_, "cppad", hes_work_);
-  std::copy(hes_subset_.val().begin(), hes_subset_.val().end(), values);
+  hessian_.evaluate(dynamicValues(), zw_.data(), values);
 }
 
 }  // namespace crutchgait::transcription

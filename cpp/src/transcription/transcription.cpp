@@ -783,14 +783,12 @@ void Transcription::objectiveGradient(const double* x, double* gradient) {
     d.z.resize(ph.nz());
     d.w.assign(ph.ny(), 0.0);
     d.grad.resize(ph.nz());
-    std::vector<double> y(ph.ny());
     for (int j = 0; j < ph.M; ++j) {
       d.gather(ph, j, x, d.z.data());
       ph.tape->setDynamic(ph.dynamic[j]);
-      ph.tape->values(d.z.data(), y.data());
       for (int q = 0; q < ph.nq; ++q)
         d.w[ph.nx + ph.nc + q] = ph.quadrature[j] * ph.spec->integrals()[q].weight;
-      ph.tape->reverseGradient(d.w.data(), d.grad.data());
+      ph.tape->gradient(d.z.data(), d.w.data(), d.grad.data());
       const int* zi = &ph.z_index[static_cast<std::size_t>(j) * ph.nz()];
       for (int a = 0; a < ph.nz(); ++a) gradient[zi[a]] += d.grad[a];
     }
@@ -798,12 +796,10 @@ void Transcription::objectiveGradient(const double* x, double* gradient) {
   if (d.endpoint && d.nm > 0) {
     d.z.resize(d.e_index.size());
     d.gatherEndpoint(x, d.z.data());
-    std::vector<double> y(d.nb + d.nm);
-    d.endpoint->values(d.z.data(), y.data());
     d.w.assign(d.nb + d.nm, 0.0);
     for (int i = 0; i < d.nm; ++i) d.w[d.nb + i] = d.problem.mayerTerms()[i].weight;
     d.grad.resize(d.e_index.size());
-    d.endpoint->reverseGradient(d.w.data(), d.grad.data());
+    d.endpoint->gradient(d.z.data(), d.w.data(), d.grad.data());
     for (std::size_t a = 0; a < d.e_index.size(); ++a) gradient[d.e_index[a]] += d.grad[a];
   }
 }

@@ -1,5 +1,8 @@
 // A function y = f(z; dynamic) recorded once on a CppAD tape, with its Jacobian and Hessian sparsity found
-// once; values, sparse Jacobian and sparse Hessian of w'y are then evaluated from the tape at any point.
+// once; values, sparse Jacobian and sparse Hessian of w'y are then evaluated from tapes at any point.
+// The gradient and the sparse derivatives are themselves recorded once as straight-line tapes (sparse
+// derivatives as compressed forward sweeps with constant seeds, so every operation on a zero derivative is
+// left out), and every tape is evaluated by a CompiledTape: one sweep gives all values or all nonzeros.
 // `dynamic` are CppAD dynamic parameters (per-node constant data): changed with setDynamic, no re-taping.
 #pragma once
 
@@ -8,6 +11,7 @@
 #include <vector>
 
 #include "crutchgait/ad/cppad.hpp"
+#include "crutchgait/transcription/compiled_tape.hpp"
 
 namespace crutchgait::transcription {
 
@@ -27,21 +31,26 @@ class TapedFunction {
 
   /// Sets the dynamic parameters of the function and of its gradient tape.
   void setDynamic(const Eigen::VectorXd& dynamic);
-  /// y = f(z); leaves the tape at z for reverseGradient.
+  /// y = f(z).
   void values(const double* z, double* y);
-  /// grad = w' dy/dz at the point of the last `values` call.
-  void reverseGradient(const double* w, double* grad);
+  /// grad = w' df/dz at z.
+  void gradient(const double* z, const double* w, double* grad);
   /// Jacobian values at z in the order of jacobianRows()/jacobianCols().
   void jacobian(const double* z, double* values);
   /// Values of the Hessian of w'f at z, full symmetric pattern, in the order of hessianRows()/Cols().
   void hessian(const double* z, const double* w, double* values);
 
-  const std::vector<std::size_t>& jacobianRows() const { return jac_subset_.row(); }
-  const std::vector<std::size_t>& jacobianCols() const { return jac_subset_.col(); }
-  const std::vector<std::size_t>& hessianRows() const { return hes_subset_.row(); }
-  const std::vector<std::size_t>& hessianCols() const { return hes_subset_.col(); }
-  std::size_t tapeSize() const { return fun_.size_op(); }
-  std::size_t gradientTapeSize() const { return gradient_fun_.size_op(); }
+  const std::vector<std::size_t>& jacobianRows() const { return jac_pattern_.row(); }
+  const std::vector<std::size_t>& jacobianCols() const { return jac_pattern_.col(); }
+  const std::vector<std::size_t>& hessianRows() const { return hes_pattern_.row(); }
+  const std::vector<std::size_t>& hessianCols() const { return hes_pattern_.col(); }
+  std::size_t tapeSize() const { return values_.operations(); }
+  std::size_t gradientTapeSize() const { return gradient_.operations(); }
+  std::size_t jacobianTapeSize() const { return jacobian_.operations(); }
+  std::size_t hessianTapeSize() const { return hessian_.operations(); }
+  /// Forward directions compressed into each derivative tape (colours of the Jacobian / Hessian).
+  std::size_t jacobianColors() const { return jacobian_colors_; }
+  std::size_t hessianColors() const { return hessian_colors_; }
   /// The recorded function (e.g. for CppAD's to_json, which lives in cppad_lib: not linked here).
   CppAD::ADFun<double>& recording() const { return const_cast<CppAD::ADFun<double>&>(fun_); }
 
@@ -51,15 +60,14 @@ class TapedFunction {
   int inputs_ = 0, outputs_ = 0, dynamics_ = 0;
   CppAD::ADFun<double> fun_;
   CppAD::sparse_rc<SizeVector> jac_pattern_, hes_pattern_;
-  CppAD::sparse_rcv<SizeVector, ValueVector> jac_subset_, hes_subset_;
-  CppAD::sparse_jac_work jac_work_;
-  CppAD::sparse_jac_work hes_work_;
-  CppAD::ADFun<double> gradient_fun_;  ///< g(z, w) = d(w'f)/dz; Hessian = dg/dz
-  ValueVector z_, w_, zw_, y_, dyn_;
-  bool gradient_dynamic_current_ = true;
+  /// f at z; w'df/dz at (z, w); Jacobian nonzeros at z; Hessian nonzeros of w'f at (z, w).
+  CompiledTape values_, gradient_, jacobian_, hessian_;
+  std::size_t jacobian_colors_ = 0, hessian_colors_ = 0;
+  ValueVector zw_, dyn_;
 
-  void findJacobianSparsity();
-  void recordGradient(const Eigen::VectorXd& z, const Eigen::VectorXd& dynamic);
+  void recordJacobian(const Eigen::VectorXd& z, const Eigen::VectorXd& dynamic);
+  void recordDerivativesOfGradient(const Eigen::VectorXd& z, const Eigen::VectorXd& dynamic);
+  const double* dynamicValues() const { return dyn_.data(); }
 };
 
 }  // namespace crutchgait::transcription
