@@ -23,10 +23,10 @@ SparsityPattern patternOf(const CppAD::sparse_rc<SizeVector>& rc) {
 /// with respect to its first `compressed.color.size()` inputs: one multi-direction forward sweep with one
 /// constant 0/1 seed per colour, on AD<double>. Operations whose tangent is identically zero are never
 /// recorded, so the tape holds only the work the sparsity needs; optimize() then merges common terms.
-CppAD::ADFun<double> recordCompressedForward(const CppAD::ADFun<double>& source,
+CppAD::ADFun<double> recordCompressedForward(CppAD::ADFun<double>& source,  // base2ad is not const
                                              const CompressedPattern& compressed,
                                              const std::vector<double>& at, const Eigen::VectorXd& dynamic) {
-  CppAD::ADFun<ADScalar, double> af = const_cast<CppAD::ADFun<double>&>(source).base2ad();
+  CppAD::ADFun<ADScalar, double> af = source.base2ad();
   std::vector<ADScalar> ax(at.begin(), at.end()), adyn(dynamic.data(), dynamic.data() + dynamic.size());
   CppAD::Independent(ax, adyn);
   if (!adyn.empty()) af.new_dynamic(adyn);
