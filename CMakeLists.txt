@@ -69,13 +69,15 @@ if(CRUTCHGAIT_BUILD_PYTHON)
 endif()
 
 if(SKBUILD)
-  # Installed binaries find cppad_lib where they were linked against it and, for wheels built in an
-  # isolated environment, in the cmeel-cppad package installed next to them (a runtime dependency).
-  set(_py_site "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/site-packages")
-  set_target_properties(_core PROPERTIES INSTALL_RPATH_USE_LINK_PATH TRUE
-                                         INSTALL_RPATH "$ORIGIN/../cmeel.prefix/lib")
-  set_target_properties(crutchgait-solve PROPERTIES INSTALL_RPATH_USE_LINK_PATH TRUE
-                                                    INSTALL_RPATH "$ORIGIN/../${_py_site}/cmeel.prefix/lib")
+  # Installed binaries find cppad_lib in the cmeel-cppad package installed next to them (a runtime
+  # dependency; site-packages in a venv or ~/.local, dist-packages for Debian's system Python), and where
+  # they were linked against it (the same package when built without build isolation).
+  get_filename_component(_cppad_lib_dir ${CPPAD_LIB} DIRECTORY)
+  set(_py_lib "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}")
+  set_target_properties(_core PROPERTIES INSTALL_RPATH "$ORIGIN/../cmeel.prefix/lib;${_cppad_lib_dir}")
+  set_target_properties(
+    crutchgait-solve
+    PROPERTIES INSTALL_RPATH "$ORIGIN/../${_py_lib}/site-packages/cmeel.prefix/lib;$ORIGIN/../${_py_lib}/dist-packages/cmeel.prefix/lib;${_cppad_lib_dir}")
   install(TARGETS _core LIBRARY DESTINATION crutchgait)
   install(TARGETS crutchgait-solve RUNTIME DESTINATION ${SKBUILD_SCRIPTS_DIR})
   install(DIRECTORY models/ DESTINATION crutchgait/models)

@@ -32,13 +32,25 @@ def _solver() -> Path:
     return found
 
 
+def _cmeel_prefix() -> Path:
+    """The cmeel.prefix of this Python's packages (cmeel-cppad, a runtime dependency, lives there)."""
+    for entry in sys.path:
+        prefix = Path(entry or ".") / "cmeel.prefix"
+        if (prefix / "lib").is_dir():
+            return prefix
+    pytest.skip("cmeel-cppad is not installed next to this Python")
+
+
 def _fake_venv(root: Path) -> tuple[Path, Path]:
-    """(program, models folder) of a venv layout: bin/crutchgait-solve, lib/python3.X/site-packages/..."""
+    """(program, models folder) of a venv layout: bin/crutchgait-solve, lib/python3.X/site-packages/...
+    with the packages a real one has: crutchgait's models and cmeel-cppad (linked, not copied)."""
     (root / "bin").mkdir(parents=True)
     program = root / "bin" / "crutchgait-solve"
     shutil.copy2(_solver(), program)
-    models = root / "lib" / f"python3.{sys.version_info.minor}" / "site-packages" / "crutchgait" / "models"
+    site_packages = root / "lib" / f"python3.{sys.version_info.minor}" / "site-packages"
+    models = site_packages / "crutchgait" / "models"
     shutil.copytree(MODELS, models)
+    (site_packages / "cmeel.prefix").symlink_to(_cmeel_prefix())
     return program, models
 
 
