@@ -18,6 +18,15 @@ nlp::IpoptOptions ipoptOptionsFor(const GaitConfig& config) {
   // The adaptive strategy raised the barrier parameter to 1e4 in the first iterations of the 2.5D jerk case
   // and then needed 40 iterations of Hessian regularization up to 1e10 (645 s); capped at 1: 75 s.
   o.set("mu_max", 1.0);
+  if (config.solver.linear_solver == "mumps") {
+    // The NLP is already scaled (Ipopt user-scaling from the bounds), and MUMPS's own scaling of the KKT
+    // matrix cost iterations: over the 11-case matrix (benchmarks/bench_gait.py) 36-102 iterations and
+    // 252 s without it, 54-126 iterations and 282 s with it. Without that scaling MUMPS's automatic
+    // ordering picks METIS, whose runs were not repeatable (the same case took 66 or 148 iterations), so the
+    // ordering is pinned to the approximate minimum fill (AMF) that the automatic choice used before.
+    o.set("mumps_scaling", 0);
+    o.set("mumps_pivot_order", 2);
+  }
   for (const auto& [name, value] : config.solver.ipopt)
     std::visit([&o, &name](const auto& v) { o.set(name, v); }, value);
   return o;
