@@ -3,6 +3,7 @@
 // Usage: bench_gait_evaluation [CONFIG.toml ...] (default: examples/swing_through_2d.toml)
 #include <chrono>
 #include <cstdio>
+#include <exception>
 #include <string>
 #include <vector>
 
@@ -92,5 +93,10 @@ void profile(const std::string& path) {
 int main(int argc, char** argv) {
   std::vector<std::string> files(argv + 1, argv + argc);
   if (files.empty()) files.push_back("examples/swing_through_2d.toml");
-  for (const auto& f : files) profile(f);
+  try {
+    for (const auto& f : files) profile(f);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_gait_evaluation: %s\n", e.what());
+    return 2;
+  }
 }

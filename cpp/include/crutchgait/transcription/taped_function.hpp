@@ -29,7 +29,7 @@ class TapedFunction {
   int outputs() const { return outputs_; }
   int dynamics() const { return dynamics_; }
 
-  /// Sets the dynamic parameters of the function and of its gradient tape.
+  /// Sets the dynamic parameters every following evaluation (values and derivatives) uses.
   void setDynamic(const Eigen::VectorXd& dynamic);
   /// y = f(z).
   void values(const double* z, double* y);
@@ -51,7 +51,7 @@ class TapedFunction {
   /// Forward directions compressed into each derivative tape (colours of the Jacobian / Hessian).
   std::size_t jacobianColors() const { return jacobian_colors_; }
   std::size_t hessianColors() const { return hessian_colors_; }
-  /// The recorded function (e.g. for CppAD's to_json, which lives in cppad_lib: not linked here).
+  /// The recorded function f (e.g. for CppAD's to_json; not const there, hence the cast).
   CppAD::ADFun<double>& recording() const { return const_cast<CppAD::ADFun<double>&>(fun_); }
 
  private:
