@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <random>
 #include <set>
 
@@ -15,11 +16,12 @@ namespace {
 SparsityPattern randomPattern(std::size_t rows, std::size_t cols, double density, unsigned seed,
                               bool symmetric) {
   std::mt19937 rng(seed);
-  std::bernoulli_distribution keep(density);
+  // Symmetric patterns keep their diagonal more often (as Hessians do): probability about twice the density.
+  std::bernoulli_distribution keep(density), keep_diagonal(std::min(1.0, 2.0 * density));
   std::set<std::pair<std::size_t, std::size_t>> entries;
   for (std::size_t i = 0; i < rows; ++i)
     for (std::size_t j = symmetric ? i : 0; j < cols; ++j)
-      if (keep(rng) || (symmetric && i == j && keep(rng))) {
+      if (symmetric && i == j ? keep_diagonal(rng) : keep(rng)) {
         entries.insert({i, j});
         if (symmetric) entries.insert({j, i});
       }

@@ -3,6 +3,7 @@
 // constants; and the error for an operator it does not run.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <random>
 
 #include "crutchgait/transcription/compiled_tape.hpp"
@@ -29,6 +30,11 @@ std::vector<ADScalar> everyOperator(const std::vector<ADScalar>& x, const std::v
   y.push_back(erf(u) + erfc(v) + pow(u, v) + pow(p[0], w) + CppAD::azmul(u - 0.5, v));
   y.push_back(CppAD::CondExpLt(u, v, sin(w), cos(w)) + CppAD::CondExpLe(v, w, u, v) +
               CppAD::CondExpEq(u, p[0], w, 2.0 * w) + CppAD::CondExpLt(v, w, p[1], u));
+  // Ge and Gt become Lt and Le with the branches swapped in the graph form.
+  y.push_back(CppAD::CondExpGe(u, v, u, w) + CppAD::CondExpGt(v, w, v, 3.0 * u));
+  // Operations on dynamic parameters alone (recomputed when they change), and a sum mixing them in.
+  y.push_back(sin(p[0]) * u + CppAD::CondExpLt(p[0], p[1], p[0], p[1]) * v + exp(p[1] - p[0]));
+  y.push_back(u + p[0] - p[1] - v + w + 2.0);
   y.push_back(u + v + w + p[0] * u + p[1] * v + 3.0 * w);  // a cumulative sum after optimize()
   y.push_back(u);                                          // an output that is an input
   y.push_back(ADScalar(2.5));                              // an output that is a constant

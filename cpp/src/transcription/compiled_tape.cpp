@@ -198,6 +198,9 @@ CompiledTape::CompiledTape(CppAD::ADFun<double>& f) {
     graph_ops.push_back(std::move(operation));
   }
   operations_ = graph_ops.size();
+  if (first_result_ + operations_ > std::numeric_limits<std::uint32_t>::max())
+    throw std::invalid_argument("compiled tape: " + std::to_string(operations_) +
+                                " operations are more than 32-bit register numbers address");
 
   // Execution order: by level, then by kind; stable, so ties keep CppAD's order.
   std::vector<std::uint32_t> order(operations_);
@@ -225,6 +228,8 @@ CompiledTape::CompiledTape(CppAD::ADFun<double>& f) {
       groups_.push_back({operation.op, slot, slot});
     groups_.back().end = slot + 1;
   }
+  if (sum_terms_.size() > std::numeric_limits<std::uint32_t>::max())
+    throw std::invalid_argument("compiled tape: too many summands for 32-bit indices");
   for (std::size_t k = 0; k < g.dependent_vec_size(); ++k) {
     checkNode(g.dependent_vec_get(k), register_of.size());
     outputs_.push_back(register_of[g.dependent_vec_get(k)]);

@@ -84,6 +84,7 @@ void TapedFunction::recordJacobian(const Eigen::VectorXd& z, const Eigen::Vector
   fun_.for_jac_sparsity(identity, false, false, false, jac_pattern_);
   const CompressedPattern compressed = compressColumns(patternOf(jac_pattern_));
   jacobian_colors_ = compressed.color_count;
+  if (compressed.source_row.empty()) return;  // CppAD cannot record a function without outputs
   CppAD::ADFun<double> tape =
       recordCompressedForward(fun_, compressed, std::vector<double>(z.data(), z.data() + n), dynamic);
   jacobian_ = CompiledTape(tape);
@@ -113,6 +114,7 @@ void TapedFunction::recordDerivativesOfGradient(const Eigen::VectorXd& z, const 
   hessian_colors_ = compressed.color_count;
   std::vector<double> zw(n + m, 1.0);
   std::copy(z.data(), z.data() + n, zw.begin());
+  if (compressed.source_row.empty()) return;  // e.g. a linear endpoint function
   CppAD::ADFun<double> tape = recordCompressedForward(gradient_fun, compressed, zw, dynamic);
   hessian_ = CompiledTape(tape);
 }

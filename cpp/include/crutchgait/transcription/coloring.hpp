@@ -21,8 +21,8 @@ struct CompressedPattern {
   std::vector<std::size_t> source_row, source_color;  ///< per nonzero
 };
 
-/// Columns that share no row get one colour (greedy distance-2 colouring of the column intersection
-/// graph); every nonzero A(i, j) is C(i, colour(j)).
+/// Columns that share no row get one colour (greedy colouring of the column intersection graph, i.e. a
+/// partial distance-2 colouring of the bipartite graph); every nonzero A(i, j) is C(i, colour(j)).
 CompressedPattern compressColumns(const SparsityPattern& pattern);
 
 /// Star colouring of a symmetric pattern (Gebremedhin, Manne & Pothen 2005, Algorithm 4.1): adjacent
