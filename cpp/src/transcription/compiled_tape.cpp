@@ -128,8 +128,9 @@ int instructionFor(graph::graph_op_enum op) {
                               "' is not supported (atomic and discrete functions and print are not)");
 }
 
+/// CppAD's sign (NaN gives -1).
 double sign(double x) {
-  return x > 0.0 ? 1.0 : x < 0.0 ? -1.0 : 0.0;
+  return x > 0.0 ? 1.0 : x == 0.0 ? 0.0 : -1.0;
 }
 
 /// CppAD writes node 0 for a value made by an operator its graph form lacks (release builds skip the
