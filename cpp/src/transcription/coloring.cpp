@@ -22,6 +22,12 @@ void checkEntries(const SparsityPattern& p) {
                                   " x " + std::to_string(p.col_count));
 }
 
+/// Marks colour `c` as forbidden for the vertex `stamp` (grown as needed).
+void forbid(std::vector<std::size_t>& forbidden, std::size_t c, std::size_t stamp) {
+  if (c >= forbidden.size()) forbidden.resize(c + 1, kUncolored);
+  forbidden[c] = stamp;
+}
+
 /// The smallest colour not marked with `stamp` in `forbidden` (grown as needed).
 std::size_t smallestAllowed(std::vector<std::size_t>& forbidden, std::size_t stamp) {
   std::size_t c = 0;
@@ -51,10 +57,7 @@ CompressedPattern compressColumns(const SparsityPattern& pattern) {
   for (std::size_t j = 0; j < pattern.col_count; ++j) {
     for (std::size_t i : rows_of_column[j])
       for (std::size_t k : columns_of_row[i])
-        if (out.color[k] != kUncolored) {
-          if (out.color[k] >= forbidden.size()) forbidden.resize(out.color[k] + 1, kUncolored);
-          forbidden[out.color[k]] = j;
-        }
+        if (out.color[k] != kUncolored) forbid(forbidden, out.color[k], j);
     out.color[j] = smallestAllowed(forbidden, j);
   }
   out.color_count = countColors(out.color);
@@ -71,22 +74,18 @@ namespace {
 std::vector<std::size_t> starColoring(const AdjacencyLists& neighbours) {
   const std::size_t n = neighbours.size();
   std::vector<std::size_t> color(n, kUncolored), forbidden;
-  const auto forbid = [&](std::size_t c, std::size_t v) {
-    if (c >= forbidden.size()) forbidden.resize(c + 1, kUncolored);
-    forbidden[c] = v;
-  };
   for (std::size_t v = 0; v < n; ++v) {
     for (std::size_t w : neighbours[v]) {
-      if (color[w] != kUncolored) forbid(color[w], v);
+      if (color[w] != kUncolored) forbid(forbidden, color[w], v);
       for (std::size_t x : neighbours[w]) {
         if (x == v || color[x] == kUncolored) continue;
         if (color[w] == kUncolored) {
-          forbid(color[x], v);
+          forbid(forbidden, color[x], v);
           continue;
         }
         for (std::size_t y : neighbours[x])
           if (y != w && color[y] == color[w]) {
-            forbid(color[x], v);
+            forbid(forbidden, color[x], v);
             break;
           }
       }

@@ -94,8 +94,9 @@ void TapedFunction::recordDerivativesOfGradient(const Eigen::VectorXd& z, const 
   // g(z, w) = d(w'f)/dz, recorded by running reverse mode of f on AD<double> (base2ad); the Hessian of w'f
   // is its Jacobian dg/dz, compressed by a star colouring of the (symmetric) Hessian pattern.
   const std::size_t n = inputs_, m = outputs_;
-  std::vector<ADScalar> azw(n + m, ADScalar(1.0)), adyn(dynamic.data(), dynamic.data() + dynamic.size());
-  for (std::size_t k = 0; k < n; ++k) azw[k] = z[static_cast<Eigen::Index>(k)];
+  std::vector<double> zw(n + m, 1.0);  // recorded at unit weights
+  std::copy(z.data(), z.data() + n, zw.begin());
+  std::vector<ADScalar> azw(zw.begin(), zw.end()), adyn(dynamic.data(), dynamic.data() + dynamic.size());
   CppAD::ADFun<ADScalar, double> af = fun_.base2ad();
   CppAD::Independent(azw, adyn);
   if (dynamics_ > 0) af.new_dynamic(adyn);
@@ -112,8 +113,6 @@ void TapedFunction::recordDerivativesOfGradient(const Eigen::VectorXd& z, const 
   fun_.for_hes_sparsity(select_domain, select_range, false, hes_pattern_);
   const CompressedPattern compressed = compressSymmetric(patternOf(hes_pattern_));
   hessian_colors_ = compressed.color_count;
-  std::vector<double> zw(n + m, 1.0);
-  std::copy(z.data(), z.data() + n, zw.begin());
   if (compressed.source_row.empty()) return;  // e.g. a linear endpoint function
   CppAD::ADFun<double> tape = recordCompressedForward(gradient_fun, compressed, zw, dynamic);
   hessian_ = CompiledTape(tape);
@@ -130,10 +129,14 @@ void TapedFunction::values(const double* z, double* y) {
   values_.evaluate(dynamicValues(), z, y);
 }
 
-void TapedFunction::gradient(const double* z, const double* w, double* grad) {
+const double* TapedFunction::packed(const double* z, const double* w) {
   std::copy(z, z + inputs_, zw_.begin());
   std::copy(w, w + outputs_, zw_.begin() + inputs_);
-  gradient_.evaluate(dynamicValues(), zw_.data(), grad);
+  return zw_.data();
+}
+
+void TapedFunction::gradient(const double* z, const double* w, double* grad) {
+  gradient_.evaluate(dynamicValues(), packed(z, w), grad);
 }
 
 void TapedFunction::jacobian(const double* z, double* values) {
@@ -141,10 +144,7 @@ void TapedFunction::jacobian(const double* z, double* values) {
 }
 
 void TapedFunction::hessian(const double* z, const double* w, double* values) {
-  if (hes_pattern_.row().empty()) return;
-  std::copy(z, z + inputs_, zw_.begin());
-  std::copy(w, w + outputs_, zw_.begin() + inputs_);
-  hessian_.evaluate(dynamicValues(), zw_.data(), values);
+  if (!hes_pattern_.row().empty()) hessian_.evaluate(dynamicValues(), packed(z, w), values);
 }
 
 }  // namespace crutchgait::transcription

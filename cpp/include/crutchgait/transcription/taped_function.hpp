@@ -45,7 +45,6 @@ class TapedFunction {
   const std::vector<std::size_t>& hessianRows() const { return hes_pattern_.row(); }
   const std::vector<std::size_t>& hessianCols() const { return hes_pattern_.col(); }
   std::size_t tapeSize() const { return values_.operations(); }
-  std::size_t gradientTapeSize() const { return gradient_.operations(); }
   std::size_t jacobianTapeSize() const { return jacobian_.operations(); }
   std::size_t hessianTapeSize() const { return hessian_.operations(); }
   /// Forward directions compressed into each derivative tape (colours of the Jacobian / Hessian).
@@ -68,6 +67,8 @@ class TapedFunction {
   void recordJacobian(const Eigen::VectorXd& z, const Eigen::VectorXd& dynamic);
   void recordDerivativesOfGradient(const Eigen::VectorXd& z, const Eigen::VectorXd& dynamic);
   const double* dynamicValues() const { return dyn_.data(); }
+  /// (z, w) as one input vector of the gradient and Hessian tapes.
+  const double* packed(const double* z, const double* w);
 };
 
 }  // namespace crutchgait::transcription
