@@ -52,6 +52,12 @@ MATRIX = [
     Case("three_point_2.5d_jerk", None, 1024),
     Case("three_point_2.5d_mtg", 60.0, 1024),
     Case("three_point_3d_mtg", 300.0, 4096),
+    Case("four_point_2d", None, 1024),
+    Case("four_point_2d_mtg", None, 1024),
+    Case("four_point_2.5d_mtg", None, 1024),
+    Case("two_point_2d", None, 1024),
+    Case("two_point_2d_mtg", None, 1024),
+    Case("two_point_2.5d_mtg", None, 1024),
 ]
 
 

@@ -28,15 +28,15 @@ std::string errorOf(const std::string& text) {
 TEST_CASE("an empty file and a three-line file are valid runs with the documented defaults") {
   const auto c = parseConfigToml("", "empty.toml");
   CHECK(c.model.subject == "female_160cm_60kg");
-  CHECK(c.gait.pattern == "swing-through");
+  CHECK(c.gait.pattern == crutchgait::gait::Pattern::SwingThrough);
   CHECK(c.gait.stride == 1.0);
   CHECK(c.gait.speed == 0.6);
   CHECK(c.mesh.intervals == 50);
   CHECK(c.mesh.degree == 3);
   const auto three =
       parseConfigToml("[gait]\npattern = \"three-point\"\ninjured_side = \"left\"\n", "three.toml");
-  CHECK(three.gait.pattern == "three-point");
-  CHECK(three.gait.injured_side == "left");
+  CHECK(three.gait.pattern == crutchgait::gait::Pattern::ThreePoint);
+  CHECK(three.gait.injured_side == crutchgait::gait::Side::Left);
 }
 
 TEST_CASE("configToToml parses back to the same configuration") {
@@ -91,7 +91,7 @@ TEST_CASE("each kind of mistake gives its exact error") {
       {"[output]\nplots = 1\n", "run.toml: output.plots: expected true or false, got 1"},
       {"gait = 3\n", "run.toml: gait: expected a table [gait], got 3"},
       {"[gait]\npattern = 2\n",
-       "run.toml: gait.pattern: expected one of 'swing-through', 'three-point', got 2"},
+       "run.toml: gait.pattern: expected one of 'swing-through', 'three-point', 'four-point', 'two-point', got 2"},
       {"[solver.ipopt]\nmu_init = [1, 2]\n",
        "run.toml: solver.ipopt.mu_init: expected a string, integer or number, got an array"},
       {"[actuation]\ntype = \"mtg\"\nweakness = 0.5\n",
@@ -107,7 +107,8 @@ TEST_CASE("each kind of mistake gives its exact error") {
       {"[solver]\ntolerance = 0\n",
        "run.toml: solver.tolerance: value 0.0 out of range: expected a number in (0.0, 1.0]"},
       {"[gait]\npattern = \"hopping\"\n",
-       "run.toml: gait.pattern: unknown value 'hopping': expected one of 'swing-through', 'three-point'"},
+       "run.toml: gait.pattern: unknown value 'hopping': expected one of 'swing-through', 'three-point', 'four-point', "
+       "'two-point'"},
       {"[actuation]\ntype = \"muscles\"\n",
        "run.toml: actuation.type: unknown value 'muscles': expected one of 'torque_tau', 'torque_jerk', "
        "'mtg'"},
@@ -123,9 +124,11 @@ TEST_CASE("each kind of mistake gives its exact error") {
       {"[weight_bearing]\ninjured_foot_min = 0.4\ninjured_foot_max = 0.3\n",
        "run.toml: weight_bearing.injured_foot_min: value 0.4 is above weight_bearing.injured_foot_max = 0.3"},
       {"[weight_bearing]\ncrutch_max = 0.3\n",
-       "run.toml: weight_bearing.crutch_max: value 0.3: two crutches must be able to carry body weight while "
-       "the "
-       "healthy foot swings (need >= 0.5)"},
+       "run.toml: weight_bearing: the contacts in stance can carry only 0.6 body weights while the healthy "
+       "foot swings in swing-through gait (injured_foot_max = 0.3, crutch_max = 0.3; need >= 1)"},
+      {"[gait]\npattern = \"three-point\"\n[weight_bearing]\ncrutch_max = 0.3\ninjured_foot_max = 0.2\n",
+       "run.toml: weight_bearing: the contacts in stance can carry only 0.8 body weights while the healthy "
+       "foot swings in three-point gait (injured_foot_max = 0.2, crutch_max = 0.3; need >= 1)"},
       {"[gait]\nstride = 2.5\n",
        "run.toml: gait.stride: value 2.5 m cannot be reached by the legs of a 1.6 m subject (at most 2.04 "
        "m)"},

@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <set>
+#include <type_traits>
 
 #include "crutchgait/gait/guess.hpp"
 #include "crutchgait/gait/problem.hpp"
@@ -12,6 +13,7 @@
 #include "crutchgait/multibody.hpp"
 #include "crutchgait/nlp/derivative_check.hpp"
 #include "crutchgait/transcription/transcription.hpp"
+#include "crutchgait/user_error.hpp"
 
 using namespace crutchgait;
 using gait::GaitConfig;
@@ -49,19 +51,63 @@ bool isBreak(const transcription::Mesh& mesh, double s) {
 
 }  // namespace
 
+/// Every registered pattern's name, as a configuration file writes it.
+std::vector<std::string> patternNames() {
+  return gait::choiceNames<gait::Pattern>();
+}
+
 TEST_CASE("every schedule edge is a mesh break and the intervals add up") {
-  for (const char* pattern : {"swing-through", "three-point"}) {
-    const gait::ContactSchedule schedule = gait::scheduleFor(pattern);
-    const transcription::Mesh mesh = gait::scheduleMesh(schedule, 50, 3);
-    CHECK(mesh.intervals() == 50);
-    for (double e : schedule.edges()) CHECK(isBreak(mesh, e));
-  }
-  CHECK_THROWS_WITH(gait::scheduleMesh(gait::scheduleFor("three-point"), 3, 3),
-                    "mesh.intervals: 3 is fewer than the 5 segments of the 'three-point' contact schedule");
+  for (const gait::GaitPattern* pattern : gait::registeredPatterns())
+    for (gait::Side side : {gait::Side::Right, gait::Side::Left}) {
+      CAPTURE(pattern->name());
+      const std::vector<double> edges = pattern->schedule(side).edges(pattern->meshWindows());
+      const transcription::Mesh mesh = gait::scheduleMesh(edges, 50, 3);
+      CHECK(mesh.intervals() == 50);
+      for (double e : edges) CHECK(isBreak(mesh, e));
+    }
+  const auto& three_point = gait::patternOf(gait::Pattern::ThreePoint);
+  CHECK_THROWS_WITH_AS(gait::scheduleMesh(three_point.schedule(gait::Side::Right).edges(), 3, 3),
+                       "mesh.intervals: value 3: expected at least the 5 segments of the pattern's contact schedule",
+                       UserError);
+}
+
+TEST_CASE("every choice has one name, and names read back to their values") {
+  for (const std::string& name : patternNames()) CHECK(gait::nameOf(*gait::choiceNamed<gait::Pattern>(name)) == name);
+  for (const std::string& name : gait::choiceNames<gait::Actuation>())
+    CHECK(gait::nameOf(*gait::choiceNamed<gait::Actuation>(name)) == name);
+  CHECK(gait::choiceNames<gait::Actuation>() == std::vector<std::string>{"torque_tau", "torque_jerk", "mtg"});
+  CHECK(gait::patternOf(gait::Pattern::SwingThrough).name() == "swing-through");
+  CHECK_FALSE(gait::choiceNamed<gait::Pattern>("three_point"));
+  CHECK(gait::nameOf(static_cast<gait::Actuation>(17)) == "<invalid>");
+}
+
+TEST_CASE("a configuration built in C++ with a value outside a choice table is an error, not a default") {
+  GaitConfig c = config("[mesh]\nintervals = 8\n");
+  c.actuation.type = static_cast<gait::Actuation>(7);
+  CHECK_THROWS_WITH_AS(gait::buildGaitProblem(c), doctest::Contains("actuation.type: value 7"), UserError);
+  c = config("[mesh]\nintervals = 8\n");
+  c.gait.pattern = static_cast<gait::Pattern>(-1);
+  CHECK_THROWS_WITH_AS(gait::buildGaitProblem(c), doctest::Contains("gait.pattern: value -1"), UserError);
+}
+
+TEST_CASE("a built problem cannot be copied or moved: its node functions hold its address") {
+  static_assert(!std::is_copy_constructible_v<gait::GaitProblem>);
+  static_assert(!std::is_move_constructible_v<gait::GaitProblem>);
+  static_assert(!std::is_copy_assignable_v<gait::GaitProblem>);
+}
+
+TEST_CASE("a path-constraint group writes only its own rows") {
+  gait::VectorAD rows = gait::VectorAD::Zero(5);
+  gait::OutputSlice slice(rows, 2, 2);
+  slice[1] = gait::AD(3.0);
+  CHECK(CppAD::Value(rows[3]) == 3.0);
+  CHECK_THROWS_AS(slice[2], std::logic_error);
+  CHECK_THROWS_AS(slice[-1], std::logic_error);
 }
 
 TEST_CASE("the static weight split carries the whole system weight at every instant") {
-  for (const char* pattern : {"swing-through", "three-point"}) {
+  for (const std::string& pattern : patternNames()) {
+    CAPTURE(pattern);
     const auto problem = gait::buildGaitProblem(
         config(std::string("[gait]\npattern = \"") + pattern + "\"\n[mesh]\nintervals = 10\n"));
     for (double s = 0.0; s <= 1.0; s += 0.01)
@@ -71,7 +117,7 @@ TEST_CASE("the static weight split carries the whole system weight at every inst
 }
 
 TEST_CASE("the parametric guess follows the contact schedule") {
-  for (const char* pattern : {"swing-through", "three-point"}) {
+  for (const std::string& pattern : patternNames()) {
     CAPTURE(pattern);
     const auto g = gait::buildGaitProblem(
         config(std::string("[gait]\npattern = \"") + pattern + "\"\n[mesh]\nintervals = 10\n"));
@@ -81,18 +127,18 @@ TEST_CASE("the parametric guess follows the contact schedule") {
     for (int k = 0; k < motion.s.size(); ++k) {
       multibody::forwardKinematics<double>(m, data, motion.q.row(k).transpose());
       for (const gait::Contact& c : g->contacts.contacts) {
-        const bool swing = g->schedule.inSwing(c.group, motion.s[k]);
+        const bool swing = g->schedule.inSwing(c.limb, motion.s[k]);
         double lowest = 1e9;
         for (const gait::ContactSphere& sphere : c.spheres) {
           const double bottom = multibody::pointPosition<double>(m, data, sphere.point).y() - sphere.radius;
           lowest = std::min(lowest, bottom);
           CHECK(bottom > -0.05);  // never more than centimetres into the ground
         }
-        if (c.role == "injured" && !g->schedule.injured_foot_bears_weight)
+        if (!g->schedule.bearsWeight(c.limb))
           CHECK(lowest > 0.02);  // the non-weight-bearing foot stays well clear of the ground
-        else if (swing && midSwing(g->schedule.swing(c.group), motion.s[k]))
+        else if (swing && midSwing(g->schedule.swing(c.limb), motion.s[k]))
           CHECK(lowest > 0.015);  // mid-swing the contact clears the ground (lift-off and landing are ramps)
-        else if (!swing && midStance(g->schedule.swing(c.group), motion.s[k]))
+        else if (!swing && midStance(g->schedule.swing(c.limb), motion.s[k]))
           CHECK(lowest <
                 1e-9);  // mid-stance the contact is on the ground (at lift-off the leg may not reach)
       }
@@ -109,7 +155,7 @@ TEST_CASE("the parametric guess follows the contact schedule") {
 TEST_CASE("every configuration builds: variables and constraints are named and counted") {
   for (const char* dimension : {"2d", "2.5d", "3d"})
     for (const char* actuation : {"torque_tau", "torque_jerk", "mtg"})
-      for (const char* pattern : {"swing-through", "three-point"}) {
+      for (const std::string& pattern : patternNames()) {
         CAPTURE(dimension);
         CAPTURE(actuation);
         CAPTURE(pattern);
@@ -137,8 +183,8 @@ TEST_CASE("GRF as controls: horizontal GRF controls tied to the contact model, w
         gait::buildGaitProblem(config(std::string("[model]\ndimension = \"") + dimension +
                                       "\"\n[contact]\ngrf = \"controls\"\n[mesh]\nintervals = 8\n"));
     const ocp::Phase& phase = g->ocp.phase(0);
-    CHECK(g->layout.grf_x >= 0);
-    CHECK((g->layout.grf_z >= 0) == !planar);
+    CHECK(g->layout.grf_x.has_value());
+    CHECK(g->layout.grf_z.has_value() == !planar);
     const auto has = [](const auto& list, const std::string& name) {
       return std::any_of(list.begin(), list.end(), [&](const auto& v) { return v.name == name; });
     };
@@ -163,7 +209,7 @@ TEST_CASE("GRF as controls: horizontal GRF controls tied to the contact model, w
   }
   // The model formulation has none of them.
   const auto model = gait::buildGaitProblem(config("[mesh]\nintervals = 8\n"));
-  CHECK(model->layout.grf_x < 0);
+  CHECK_FALSE(model->layout.grf_x.has_value());
   for (const auto& u : model->ocp.phase(0).controls()) CHECK(u.name.find("_fx") == std::string::npos);
 }
 

@@ -274,7 +274,7 @@ TEST_CASE("writeResultFolder writes every file, with OpenSim headers and the doc
     for (const auto& [name, value] : j["objective_terms"].items()) terms += value.get<double>();
     CHECK(terms == doctest::Approx(j["objective"].get<double>()).epsilon(1e-12));
     CHECK(j["config"]["gait"]["stride"] == r.config.gait.stride);
-    CHECK(j["config"]["actuation"]["type"] == r.config.actuation.type);
+    CHECK(j["config"]["actuation"]["type"] == crutchgait::gait::nameOf(r.config.actuation.type));
     CHECK(j["versions"]["crutchgait"] == CRUTCHGAIT_VERSION);
     CHECK(j["solver"]["linear_solver"] == "mumps");
     REQUIRE(j["history"].size() == r.ocp.nlp.history.size());

@@ -79,8 +79,9 @@ int main(int argc, char** argv) {
       if (args.size() != 2) return userError(std::string("--check takes one CONFIG\n") + kUsage);
       const auto config = crutchgait::io::readConfigFile(args[1]);
       crutchgait::gait::buildGaitProblem(config, baseDir(args[1]));
-      std::cout << "OK: " << args[1] << " (" << config.gait.pattern << ", " << config.actuation.type << ", "
-                << config.model.dimension << ")\n";
+      std::cout << "OK: " << args[1] << " (" << crutchgait::gait::nameOf(config.gait.pattern) << ", "
+                << crutchgait::gait::nameOf(config.actuation.type) << ", "
+                << crutchgait::gait::nameOf(config.model.dimension) << ")\n";
       return 0;
     }
     if (args[0] == "--write-reference-models") {

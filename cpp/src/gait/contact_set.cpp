@@ -3,7 +3,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "crutchgait/biomech/foot_contact.hpp"
 #include "crutchgait/multibody.hpp"
+#include "crutchgait/user_error.hpp"
 
 namespace crutchgait::gait {
 
@@ -11,6 +13,19 @@ int ContactSet::sphereCount() const {
   int n = 0;
   for (const Contact& c : contacts) n += static_cast<int>(c.spheres.size());
   return n;
+}
+
+int ContactSet::firstSphere(int c) const {
+  int first = 0;
+  for (int k = 0; k < c; ++k) first += static_cast<int>(contacts[k].spheres.size());
+  return first;
+}
+
+std::vector<int> ContactSet::sphereOwners() const {
+  std::vector<int> out;
+  for (size_t c = 0; c < contacts.size(); ++c)
+    for (size_t k = 0; k < contacts[c].spheres.size(); ++k) out.push_back(static_cast<int>(c));
+  return out;
 }
 
 int ContactSet::index(const std::string& name) const {
@@ -49,46 +64,55 @@ bool isSagittal(const multibody::Model& model) {
   return true;
 }
 
-ContactSet contactSetFor(const multibody::Model& model, const std::string& injured_side,
-                         const ContactConfig& config) {
+ContactSet contactSetFor(const multibody::Model& model, Side injured_side, const ContactConfig& config) {
   ContactSet set;
-  set.foot.stiffness = config.foot_stiffness;
-  set.foot.dissipation = config.foot_dissipation;
-  set.foot.static_friction = config.foot_friction;
-  set.foot.dynamic_friction = config.foot_friction;
-  set.foot.transition_velocity = config.foot_friction_transition;
-  set.crutch.stiffness = config.crutch_stiffness;
-  set.crutch.damping = config.crutch_damping;
-  for (const char* suffix : {"r", "l"}) {
-    const std::string s = suffix;
-    const std::string side = s == "r" ? "right" : "left";
-    Contact foot{"foot_" + s,
-                 "foot",
+  const std::shared_ptr<const ContactLaw> foot_law = footSphereLaw(config);
+  const std::shared_ptr<const ContactLaw> crutch_law = crutchTipLaw(config);
+  for (Side side : {Side::Right, Side::Left}) {
+    const std::string s = suffix(side);
+    Contact foot{limbName(footOf(side)),
+                 ContactKind::Foot,
                  side,
-                 side == injured_side ? "injured" : "healthy",
-                 side == injured_side ? ContactGroup::InjuredFoot : ContactGroup::HealthyFoot,
-                 spheresOn(model, {"calcn_" + s, "toes_" + s}),
-                 -1};
+                 side == injured_side ? ContactRole::Injured : ContactRole::Healthy,
+                 footOf(side),
+                 spheresOn(model, {"calcn" + s, "toes" + s}),
+                 -1,
+                 foot_law};
     if (foot.spheres.empty())
-      throw std::invalid_argument("model '" + model.name() +
-                                  "': no contact spheres (points with a radius) on calcn_" + s + " or toes_" +
-                                  s);
+      throw UserError::problem(model.name(), "contact spheres",
+                               "no points with a radius on calcn" + s + " or toes" + s);
     set.contacts.push_back(foot);
   }
-  for (const char* suffix : {"r", "l"}) {
-    const std::string s = suffix;
-    const int tip = model.pointIndex("crutch_tip_" + s);
+  for (Side side : {Side::Right, Side::Left}) {
+    const std::string s = suffix(side);
+    const int tip = model.pointIndex("crutch_tip" + s);
     const multibody::PointSpec& p = model.points()[tip];
-    Contact crutch{"crutch_" + s,
-                   "crutch",
-                   s == "r" ? "right" : "left",
-                   "crutch",
-                   ContactGroup::Crutches,
-                   {{tip, model.bodyIndex(p.body), p.location, p.radius}},
-                   model.pointIndex("crutch_axis_" + s)};
-    set.contacts.push_back(crutch);
+    set.contacts.push_back({limbName(crutchOf(side)),
+                            ContactKind::Crutch,
+                            side,
+                            ContactRole::Crutch,
+                            crutchOf(side),
+                            {{tip, model.bodyIndex(p.body), p.location, p.radius}},
+                            model.pointIndex("crutch_axis" + s),
+                            crutch_law});
   }
   return set;
+}
+
+ContactWrench contactWrench(const ContactSet& set, int contact, const ContactState<double>& state) {
+  std::vector<biomech::SphereContactForce<double>> spheres;
+  const int first = set.firstSphere(contact);
+  for (size_t k = 0; k < set.contacts[contact].spheres.size(); ++k) {
+    biomech::SphereContactForce<double> f;
+    f.force = state.external[first + k].force;
+    f.point = state.application[first + k];
+    f.normal_force = f.force.y();
+    spheres.push_back(f);
+  }
+  const auto wrench = biomech::footWrench<double>(spheres, Eigen::Vector3d::Zero());
+  const Eigen::Vector3d force = wrench.wrench.head<3>(), moment = wrench.wrench.tail<3>();
+  const Eigen::Vector3d& cop = wrench.centre_of_pressure;
+  return {force, cop, moment - cop.cross(force)};
 }
 
 }  // namespace crutchgait::gait

@@ -82,7 +82,7 @@ void kinematicChecks(const GaitResult& r, const multibody::Model& model, const P
         slip[c][k] = meter.speed();
         stance_any[c] = true;
       }
-      if (contact.kind == "crutch") {
+      if (contact.kind == ContactKind::Crutch) {
         const Eigen::Vector3d tip = multibody::pointPosition<double>(model, data, contact.spheres[0].point);
         const Eigen::Vector3d axis =
             (multibody::pointPosition<double>(model, data, contact.axis_point) - tip).normalized();

@@ -1,59 +1,55 @@
 #include "crutchgait/gait/schedule.hpp"
 
 #include <algorithm>
-#include <stdexcept>
 
 namespace crutchgait::gait {
 
-const std::vector<Window>& ContactSchedule::swing(ContactGroup group) const {
-  switch (group) {
-    case ContactGroup::HealthyFoot:
-      return healthy_foot_swing;
-    case ContactGroup::InjuredFoot:
-      return injured_foot_swing;
-    default:
-      return crutch_swing;
-  }
+Limb footOf(Side side) {
+  return side == Side::Right ? Limb::RightFoot : Limb::LeftFoot;
 }
 
-bool ContactSchedule::inSwing(ContactGroup group, double s) const {
-  const auto& windows = swing(group);
+Limb crutchOf(Side side) {
+  return side == Side::Right ? Limb::RightCrutch : Limb::LeftCrutch;
+}
+
+std::string limbName(Limb limb) {
+  switch (limb) {
+    case Limb::RightFoot:
+      return "foot_r";
+    case Limb::LeftFoot:
+      return "foot_l";
+    case Limb::RightCrutch:
+      return "crutch_r";
+    case Limb::LeftCrutch:
+      return "crutch_l";
+  }
+  return "<invalid>";
+}
+
+bool ContactSchedule::inSwing(Limb limb, double s) const {
+  const auto& windows = swing(limb);
   return std::any_of(windows.begin(), windows.end(), [s](const Window& w) { return w.contains(s); });
 }
 
-std::vector<double> ContactSchedule::edges() const {
+bool ContactSchedule::crutchesPaired() const {
+  const auto& r = swing(Limb::RightCrutch);
+  const auto& l = swing(Limb::LeftCrutch);
+  return std::equal(r.begin(), r.end(), l.begin(), l.end(),
+                    [](const Window& a, const Window& b) { return a.start == b.start && a.end == b.end; });
+}
+
+std::vector<double> ContactSchedule::edges(const std::vector<Window>& extra) const {
   std::vector<double> out;
-  for (const auto* list : {&healthy_foot_swing, &injured_foot_swing, &crutch_swing, &injured_foot_loaded})
-    for (const Window& w : *list)
+  auto add = [&out](const std::vector<Window>& windows) {
+    for (const Window& w : windows)
       for (double e : {w.start, w.end})
         if (e > 0.0 && e < 1.0) out.push_back(e);
+  };
+  for (const auto& windows : swing_windows) add(windows);
+  add(extra);
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end(), [](double a, double b) { return b - a < 1e-9; }), out.end());
   return out;
-}
-
-ContactSchedule scheduleFor(const std::string& pattern) {
-  ContactSchedule s;
-  s.pattern = pattern;
-  if (pattern == "swing-through") {
-    // From crutch strike: the body swings through on the crutches while the healthy foot swings, the foot
-    // lands ahead, then the crutches swing forward while the healthy foot carries the body.
-    s.healthy_foot_swing = {{0.05, 0.45}};
-    s.crutch_swing = {{0.55, 0.95}};
-    s.injured_foot_swing = {{0.0, 1.0}};
-    s.injured_foot_bears_weight = false;
-  } else if (pattern == "three-point") {
-    // The crutches move with the injured foot: they swing together in the first half, the healthy foot in
-    // the second half, when the injured foot and the crutches share the load (design section 9).
-    s.healthy_foot_swing = {{0.55, 0.95}};
-    s.injured_foot_swing = {{0.05, 0.45}};
-    s.crutch_swing = {{0.05, 0.45}};
-    s.injured_foot_loaded = {{0.55, 0.95}};
-  } else {
-    throw std::invalid_argument("gait.pattern: unknown value '" + pattern +
-                                "': expected 'swing-through' or 'three-point'");
-  }
-  return s;
 }
 
 }  // namespace crutchgait::gait

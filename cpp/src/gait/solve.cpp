@@ -90,20 +90,10 @@ GaitResult gaitResultFrom(const GaitProblem& g, const nlp::OcpResult& ocp) {
   r.joint_torques_id = series(actuated, n);
   r.joint_torques_actuator = series(actuated, n);
   r.residuals = series(root, n);
-  const bool mtg = l.activation_positive >= 0;
-  if (mtg) {
-    // Activations by generator name ("knee_angle_r:extension"), as the plots expect.
-    std::vector<std::string> act, parts;
-    for (const biomech::MtgPair& pair : g.mtg)
-      act.push_back(pair.positive.name), act.push_back(pair.negative.name);
-    for (const auto& a : actuated)
-      for (const char* part : {":active_positive", ":active_negative", ":passive"}) parts.push_back(a + part);
-    r.activations = series(act, n);
-    r.mtg_components = series(parts, n);
-  }
+  std::visit([&](const auto& a) { a.prepareResult(r, n); }, g.actuation);
   for (const Contact& c : g.contacts.contacts)
-    r.contacts.push_back({c.name, c.kind, c.side, c.role, Eigen::MatrixXd::Zero(n, 3),
-                          Eigen::MatrixXd::Zero(n, 3), Eigen::MatrixXd::Zero(n, 3)});
+    r.contacts.push_back({c.name, c.kind, c.side, c.role, Eigen::MatrixXd::Zero(n, 3), Eigen::MatrixXd::Zero(n, 3),
+                          Eigen::MatrixXd::Zero(n, 3)});
 
   multibody::Data<double> data(m);
   ContactState<double> contact;
@@ -111,60 +101,29 @@ GaitResult gaitResultFrom(const GaitProblem& g, const nlp::OcpResult& ocp) {
     const Eigen::VectorXd x = p.states.row(k).transpose();
     const Eigen::VectorXd uk = u.row(k).transpose();
     const Eigen::VectorXd q = x.segment(l.q, l.nq), qd = x.segment(l.qd, l.nq);
-    const Eigen::VectorXd qdd = l.qdd_state >= 0 ? Eigen::VectorXd(x.segment(l.qdd_state, l.nq))
-                                                 : Eigen::VectorXd(uk.segment(l.qdd_control, l.nq));
+    const Eigen::VectorXd qdd = std::visit([&](const auto& a) { return Eigen::VectorXd(a.accelerations(x, uk)); },
+                                           g.actuation);
     multibody::forwardKinematics<double>(m, data, q, qd, Eigen::VectorXd::Zero(l.nq));
     evaluateContacts(m, data, g.contacts, contact);
     const Eigen::VectorXd tau = multibody::inverseDynamics<double>(m, data, q, qd, qdd, contact.external);
     r.coordinates.values.row(k) = q.transpose();
     r.speeds.values.row(k) = qd.transpose();
     r.accelerations.values.row(k) = qdd.transpose();
-    for (size_t a = 0; a < g.actuated.size(); ++a) {
-      const int i = g.actuated[a];
-      r.joint_torques_id.values(k, a) = tau[i];
-      double actuator = 0.0;
-      if (l.tau_state >= 0)
-        actuator = x[l.tau_state + a];
-      else if (l.tau_control >= 0)
-        actuator = uk[l.tau_control + a];
-      else {
-        const double ap = uk[l.activation_positive + a], an = uk[l.activation_negative + a];
-        const auto t = biomech::mtgTorque<double>(g.mtg[a], ap, an, q[i], qd[i]);
-        actuator = t.total;
-        r.activations.values(k, 2 * a) = ap;
-        r.activations.values(k, 2 * a + 1) = an;
-        r.mtg_components.values(k, 3 * a) = t.active_positive;
-        r.mtg_components.values(k, 3 * a + 1) = t.active_negative;
-        r.mtg_components.values(k, 3 * a + 2) = t.passive;
-      }
-      r.joint_torques_actuator.values(k, a) = actuator;
-    }
+    std::visit(
+        [&](const auto& a) {
+          for (size_t j = 0; j < g.actuated.size(); ++j) {
+            r.joint_torques_id.values(k, j) = tau[g.actuated[j]];
+            r.joint_torques_actuator.values(k, j) = a.torque(x, uk, q, qd, static_cast<int>(j));
+          }
+          a.recordSample(k, x, uk, q, qd, r);
+        },
+        g.actuation);
     for (size_t j = 0; j < g.root.size(); ++j) r.residuals.values(k, j) = tau[g.root[j]];
-    int sphere = 0;
     for (size_t c = 0; c < g.contacts.contacts.size(); ++c) {
-      const Contact& spec = g.contacts.contacts[c];
-      ContactTrajectory& out = r.contacts[c];
-      Eigen::Vector3d force = Eigen::Vector3d::Zero(), weighted = Eigen::Vector3d::Zero(),
-                      mean = Eigen::Vector3d::Zero();
-      double fy = 0.0;
-      const int first = sphere;
-      for (size_t s = 0; s < spec.spheres.size(); ++s, ++sphere) {
-        const auto& f = contact.external[sphere].force;
-        force += f;
-        const double w = std::max(f.y(), 0.0);
-        weighted += w * contact.application[sphere];
-        mean += contact.application[sphere];
-        fy += w;
-      }
-      // Centre of pressure: vertical-force-weighted contact points (the mean point when unloaded).
-      const Eigen::Vector3d point =
-          fy > 1e-6 ? Eigen::Vector3d(weighted / fy) : Eigen::Vector3d(mean / spec.spheres.size());
-      Eigen::Vector3d torque = Eigen::Vector3d::Zero();
-      for (int s = first; s < sphere; ++s)
-        torque += (contact.application[s] - point).cross(contact.external[s].force);
-      out.force.row(k) = force.transpose();
-      out.point.row(k) = point.transpose();
-      out.torque.row(k) = torque.transpose();
+      const ContactWrench w = contactWrench(g.contacts, static_cast<int>(c), contact);
+      r.contacts[c].force.row(k) = w.force.transpose();
+      r.contacts[c].point.row(k) = w.point.transpose();
+      r.contacts[c].torque.row(k) = w.torque.transpose();
     }
   }
   const int tx = m.coordinateIndex("pelvis_tx");

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "crutchgait/biomech/human_model.hpp"
+#include "crutchgait/gait/pattern.hpp"
 #include "crutchgait/io/closest_name.hpp"
 
 namespace crutchgait::io {
@@ -141,6 +142,25 @@ Field stringField(std::string path, Access ref, std::vector<std::string> choices
           [=](const GaitConfig& c) { return quoted(ref(c)); }};
 }
 
+/// A typed choice: its names and docs come from the choice table of its type (gait/choices.hpp).
+template <class E, class Access>
+Field choiceField(std::string path, Access ref, std::string doc) {
+  const std::string expected = "one of " + joined(gait::choiceNames<E>());
+  for (const gait::Choice<E>& c : gait::choicesOf<E>()) doc += "\n- `" + c.name + "`: " + c.doc;
+  return {path,
+          "choice",
+          expected,
+          doc,
+          [=](const toml::node& node, GaitConfig& c, const std::string& file) {
+            if (!node.is_string()) wrongType(file, path, expected, node);
+            const std::string v = node.value<std::string>().value();
+            const std::optional<E> value = gait::choiceNamed<E>(v);
+            if (!value) throw ConfigError(file, path, "unknown value '" + v + "': expected " + expected);
+            ref(c) = *value;
+          },
+          [=](const GaitConfig& c) { return quoted(gait::nameOf(ref(c))); }};
+}
+
 Field weaknessField() {
   const std::string path = "actuation.weakness";
   return {path,
@@ -223,14 +243,14 @@ const std::vector<Field>& fields() {
         numberField(
             "model.mass", [](auto& c) -> auto& { return c.model.mass; }, 0.0, 300.0, false,
             "Body mass of a custom subject [kg]."),
-        stringField(
-            "model.sex", [](auto& c) -> auto& { return c.model.sex; }, {"female", "male"},
+        choiceField<gait::Sex>(
+            "model.sex", [](auto& c) -> auto& { return c.model.sex; },
             "Sex of a custom subject (selects de Leva's segment parameters)."),
         stringField(
             "model.file", [](auto& c) -> auto& { return c.model.file; }, {},
             "A full model file (TOML) to use instead of a subject; relative to this file."),
-        stringField(
-            "model.dimension", [](auto& c) -> auto& { return c.model.dimension; }, {"2d", "2.5d", "3d"},
+        choiceField<gait::Dimension>(
+            "model.dimension", [](auto& c) -> auto& { return c.model.dimension; },
             "Model variant."),
         numberField(
             "model.crutch_length", [](auto& c) -> auto& { return c.model.crutch_length; }, 0.0, 1.5, false,
@@ -238,11 +258,11 @@ const std::vector<Field>& fields() {
         numberField(
             "model.crutch_mass", [](auto& c) -> auto& { return c.model.crutch_mass; }, 0.0, 5.0, true,
             "Mass of one crutch [kg]."),
-        stringField(
-            "gait.pattern", [](auto& c) -> auto& { return c.gait.pattern; }, {"swing-through", "three-point"},
+        choiceField<gait::Pattern>(
+            "gait.pattern", [](auto& c) -> auto& { return c.gait.pattern; },
             "Crutch gait pattern."),
-        stringField(
-            "gait.injured_side", [](auto& c) -> auto& { return c.gait.injured_side; }, {"left", "right"},
+        choiceField<gait::Side>(
+            "gait.injured_side", [](auto& c) -> auto& { return c.gait.injured_side; },
             "Side of the injured (non- or partially weight-bearing) leg."),
         numberField(
             "gait.stride", [](auto& c) -> auto& { return c.gait.stride; }, 0.1, 3.0, false,
@@ -250,18 +270,15 @@ const std::vector<Field>& fields() {
         numberField(
             "gait.speed", [](auto& c) -> auto& { return c.gait.speed; }, 0.05, 3.0, false,
             "Average forward speed [m/s]; cycle duration = stride / speed."),
-        stringField(
-            "gait.periodicity", [](auto& c) -> auto& { return c.gait.periodicity; }, {"full", "relaxed"},
-            "full: all states periodic except the forward translation; relaxed: joints end within "
-            "relaxed_tolerance_deg of their start (the reference formulation)."),
+        choiceField<gait::Periodicity>(
+            "gait.periodicity", [](auto& c) -> auto& { return c.gait.periodicity; },
+            "Periodicity of the cycle."),
         numberField(
             "gait.relaxed_tolerance_deg", [](auto& c) -> auto& { return c.gait.relaxed_tolerance_deg; }, 0.0,
             90.0, false, "Tolerance of relaxed periodicity [deg]."),
-        stringField(
+        choiceField<gait::Actuation>(
             "actuation.type", [](auto& c) -> auto& { return c.actuation.type; },
-            {"torque_tau", "torque_jerk", "mtg"},
-            "torque_tau: torques as states, their rates as controls; torque_jerk: q, qd, qdd states, "
-            "jerk and torque controls; mtg: muscle torque generator pairs."),
+            "How the joints are driven."),
         stringField(
             "actuation.mtg_set", [](auto& c) -> auto& { return c.actuation.mtg_set; }, {},
             "MTG parameter set (a file in models/mtg, without .toml); default: by the subject's sex."),
@@ -280,9 +297,9 @@ const std::vector<Field>& fields() {
             "actuation.max_torque", [](auto& c) -> auto& { return c.actuation.max_torque; }, 0.0, 1e4, true,
             "Bound of ideal joint torques [N m]."),
         weaknessField(),
-        stringField(
-            "weight_bearing.mode", [](auto& c) -> auto& { return c.weight_bearing.mode; },
-            {"bounded", "free"}, "bounded: the bounds below; free: the solver decides the weight bearing."),
+        choiceField<gait::WeightBearingMode>(
+            "weight_bearing.mode", [](auto& c) -> auto& { return c.weight_bearing.mode; }, 
+            "Weight bearing of the injured foot and the crutches."),
         numberField(
             "weight_bearing.injured_foot_max",
             [](auto& c) -> auto& { return c.weight_bearing.injured_foot_max; }, 0.0, 3.0, false,
@@ -294,10 +311,9 @@ const std::vector<Field>& fields() {
         numberField(
             "weight_bearing.crutch_max", [](auto& c) -> auto& { return c.weight_bearing.crutch_max; }, 0.0,
             5.0, false, "Upper bound of each crutch's vertical force [body weights]."),
-        stringField(
-            "contact.grf", [](auto& c) -> auto& { return c.contact.grf; }, {"model", "controls"},
-            "model: GRF from the contact laws as functions of the states; controls: GRF as controls "
-            "with 'control = contact-model GRF' constraints (the reference formulation)."),
+        choiceField<gait::GrfFormulation>(
+            "contact.grf", [](auto& c) -> auto& { return c.contact.grf; },
+            "Formulation of the ground reaction forces."),
         numberField(
             "contact.foot_stiffness", [](auto& c) -> auto& { return c.contact.foot_stiffness; }, 0.0, 1e10,
             true, "Hunt-Crossley plane-strain modulus of the foot spheres [N/m^2]."),
@@ -346,10 +362,9 @@ const std::vector<Field>& fields() {
             "objective.foot_slip", [](auto& c) -> auto& { return c.objective.foot_slip; }, 0.0, 1e9, false,
             "Weight of the foot spheres' slip speed^2, each weighted by its vertical force in body weights "
             "(against stance creep of the smooth friction law)."),
-        stringField(
-            "guess.type", [](auto& c) -> auto& { return c.guess.type; }, {"parametric", "solution", "motion"},
-            "parametric: built-in crutch-gait guess; solution: a previous result (any mesh); motion: a "
-            ".mot/.sto/.csv motion with named columns (e.g. normal gait, preprocessed toward crutch gait)."),
+        choiceField<gait::GuessType>(
+            "guess.type", [](auto& c) -> auto& { return c.guess.type; },
+            "Initial guess of the solve."),
         stringField(
             "guess.file", [](auto& c) -> auto& { return c.guess.file; }, {},
             "Result folder or result.json (solution), or motion file (motion); relative to this file."),
@@ -439,6 +454,25 @@ double subjectHeight(const gait::ModelConfig& m) {
   return biomech::referenceSubject(m.subject).height_m;
 }
 
+/// The least vertical load [body weights] the contacts in stance can carry within their weight-bearing limits
+/// while the healthy foot swings (sampled over its swing).
+double supportCapacity(const GaitConfig& c) {
+  const gait::ContactSchedule schedule = gait::patternOf(c.gait.pattern).schedule(c.gait.injured_side);
+  const gait::Limb healthy = gait::footOf(gait::opposite(c.gait.injured_side));
+  const gait::Limb injured = gait::footOf(c.gait.injured_side);
+  double least = kInf;
+  for (int k = 1; k < 200; ++k) {
+    const double s = k / 200.0;
+    if (!schedule.inSwing(healthy, s)) continue;
+    double capacity = 0.0;
+    if (schedule.bearsWeight(injured) && !schedule.inSwing(injured, s)) capacity += c.weight_bearing.injured_foot_max;
+    for (gait::Limb crutch : {gait::Limb::RightCrutch, gait::Limb::LeftCrutch})
+      if (!schedule.inSwing(crutch, s)) capacity += c.weight_bearing.crutch_max;
+    least = std::min(least, capacity);
+  }
+  return least;
+}
+
 }  // namespace
 
 void validateConfig(const GaitConfig& c, const std::string& file) {
@@ -473,28 +507,27 @@ void validateConfig(const GaitConfig& c, const std::string& file) {
               " m subject (at most " + number(std::round(max_stride * 100) / 100) + " m)");
   }
   const gait::WeightBearingConfig& w = c.weight_bearing;
-  if (w.mode == "bounded") {
+  if (w.mode == gait::WeightBearingMode::Bounded) {
     check(w.injured_foot_min <= w.injured_foot_max, file, "weight_bearing.injured_foot_min",
           "value " + number(w.injured_foot_min) +
               " is above weight_bearing.injured_foot_max = " + number(w.injured_foot_max));
-    check(2.0 * w.crutch_max >= 1.0, file, "weight_bearing.crutch_max",
-          "value " + number(w.crutch_max) +
-              ": two crutches must be able to carry body weight while the healthy foot swings (need >= 0.5)");
-    if (c.gait.pattern == "three-point")
-      check(w.injured_foot_max + 2.0 * w.crutch_max >= 1.0, file, "weight_bearing",
-            "injured_foot_max + 2 crutch_max = " + number(w.injured_foot_max + 2.0 * w.crutch_max) +
-                " body weights cannot carry body weight while the healthy foot swings (need >= 1)");
+    const double capacity = supportCapacity(c);
+    check(capacity >= 1.0, file, "weight_bearing",
+          "the contacts in stance can carry only " + number(capacity) + " body weights while the healthy foot "
+              "swings in " + gait::nameOf(c.gait.pattern) + " gait (injured_foot_max = " +
+              number(w.injured_foot_max) + ", crutch_max = " + number(w.crutch_max) + "; need >= 1)");
   }
-  if (c.guess.type == "parametric")
+  if (c.guess.type == gait::GuessType::Parametric)
     check(c.guess.file.empty(), file, "guess.file",
           "is set, but guess.type is 'parametric' (which uses no file)");
   else
-    check(!c.guess.file.empty(), file, "guess.file", "guess.type '" + c.guess.type + "' needs a file");
+    check(!c.guess.file.empty(), file, "guess.file",
+          "guess.type '" + gait::nameOf(c.guess.type) + "' needs a file");
   check(!c.output.folder.empty(), file, "output.folder", "must not be empty");
-  if (c.actuation.type != "mtg")
-    check(
-        c.actuation.weakness.empty(), file, "actuation.weakness",
-        "is set, but actuation.type is '" + c.actuation.type + "': weakness scales MTG generators (use mtg)");
+  if (c.actuation.type != gait::Actuation::Mtg)
+    check(c.actuation.weakness.empty(), file, "actuation.weakness",
+          "is set, but actuation.type is '" + gait::nameOf(c.actuation.type) +
+              "': weakness scales MTG generators (use mtg)");
 }
 
 gait::GaitConfig parseConfigToml(const std::string& text, const std::string& source) {

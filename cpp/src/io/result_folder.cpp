@@ -281,14 +281,15 @@ std::string csvText(const Table& t) {
 /// The body a contact's force acts on: the body carrying the contact's own point (crutch tip, heel).
 std::string contactBody(const gait::ContactTrajectory& c, const multibody::Model& model) {
   if (model.hasBody(c.name)) return c.name;
-  const std::string s = c.side == "left" ? "_l" : "_r";
-  const std::string point = c.kind == "crutch" ? "crutch_tip" + s : "heel" + s;
+  const std::string s = gait::suffix(c.side);
+  const bool crutch = c.kind == gait::ContactKind::Crutch;
+  const std::string point = crutch ? "crutch_tip" + s : "heel" + s;
   const int p = model.pointIndex(point);
   if (p >= 0) return model.bodies()[model.pointBody(p)].name;
-  const std::string body = c.kind == "crutch" ? "crutch" + s : "calcn" + s;
+  const std::string body = crutch ? "crutch" + s : "calcn" + s;
   if (model.hasBody(body)) return body;
-  throw std::invalid_argument("writeResultFolder: contact '" + c.name + "' (kind '" + c.kind + "', side '" +
-                              c.side + "'): no body found to apply it to (looked for point '" + point +
+  throw std::invalid_argument("writeResultFolder: contact '" + c.name + "' (kind '" + gait::nameOf(c.kind) +
+                              "', side '" + gait::nameOf(c.side) + "'): no body found to apply it to (looked for point '" + point +
                               "' and body '" + body + "')");
 }
 
@@ -389,9 +390,9 @@ Json contactSummaries(const GaitResult& r, const multibody::Model& model, Json& 
   const double duration = n ? r.time(n - 1) - r.time(0) : 0.0;
   for (const gait::ContactTrajectory& c : r.contacts) {
     contacts.push_back({{"name", c.name},
-                        {"kind", c.kind},
-                        {"side", c.side},
-                        {"role", c.role},
+                        {"kind", gait::nameOf(c.kind)},
+                        {"side", gait::nameOf(c.side)},
+                        {"role", gait::nameOf(c.role)},
                         {"body", contactBody(c, model)}});
     Eigen::Index at = 0;
     const double peak = n ? c.force.col(1).maxCoeff(&at) : 0.0;

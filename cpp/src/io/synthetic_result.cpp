@@ -50,22 +50,26 @@ struct SineMotion {
 };
 
 struct ContactSite {
-  std::string name, kind, side, role;
+  std::string name;
+  gait::ContactKind kind;
+  gait::Side side;
+  gait::ContactRole role;
   std::vector<int> points;  ///< model points whose ground projection (mean) is the contact point
   int body;
 };
 
-std::vector<ContactSite> contactSites(const Model& model, const std::string& injured_side) {
+std::vector<ContactSite> contactSites(const Model& model, gait::Side injured_side) {
   std::vector<ContactSite> sites;
-  for (const std::string s : {"r", "l"}) {
-    const std::string side = s == "r" ? "right" : "left";
-    ContactSite foot{"foot_" + s, "foot", side, side == injured_side ? "injured" : "healthy", {}, 0};
+  for (const gait::Side side : {gait::Side::Right, gait::Side::Left}) {
+    const std::string s = std::string(gait::suffix(side)).substr(1);
+    ContactSite foot{"foot_" + s, gait::ContactKind::Foot, side,
+                     side == injured_side ? gait::ContactRole::Injured : gait::ContactRole::Healthy, {}, 0};
     for (const std::string p : {"heel_", "toe_"}) foot.points.push_back(model.pointIndex(p + s));
     foot.body = model.bodyIndex("calcn_" + s);
     ContactSite crutch{"crutch_" + s,
-                       "crutch",
+                       gait::ContactKind::Crutch,
                        side,
-                       "crutch",
+                       gait::ContactRole::Crutch,
                        {model.pointIndex("crutch_tip_" + s)},
                        model.bodyIndex("crutch_" + s)};
     sites.push_back(foot);
@@ -78,8 +82,8 @@ std::vector<ContactSite> contactSites(const Model& model, const std::string& inj
 /// around mid-cycle (swing-through), the feet the rest, the healthy foot more than the injured one.
 double share(const ContactSite& site, double s) {
   const double crutches = 0.6 * 0.5 * (1.0 - std::cos(2.0 * kPi * s));
-  if (site.kind == "crutch") return 0.5 * crutches;
-  return (1.0 - crutches) * (site.role == "healthy" ? 0.8 : 0.2);
+  if (site.kind == gait::ContactKind::Crutch) return 0.5 * crutches;
+  return (1.0 - crutches) * (site.role == gait::ContactRole::Healthy ? 0.8 : 0.2);
 }
 
 gait::TimeSeries series(const std::vector<std::string>& names, Eigen::Index rows) {
@@ -122,8 +126,8 @@ std::vector<nlp::IterationRecord> syntheticHistory(int iterations, double object
 gait::GaitResult syntheticGaitResult(const SyntheticResultOptions& options) {
   gait::GaitResult r;
   r.config.model.subject = options.subject;
-  r.config.model.dimension = options.dimension;
-  if (options.mtg) r.config.actuation.type = "mtg";
+  r.config.model.dimension = biomech::parseDimension(options.dimension);
+  if (options.mtg) r.config.actuation.type = gait::Actuation::Mtg;
   r.model = biomech::buildHumanModelSpec(biomech::referenceSubject(options.subject),
                                          biomech::parseDimension(options.dimension));
   const Model model(r.model);

@@ -3,10 +3,13 @@
 #include <pybind11/stl.h>
 
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "bindings.hpp"
+#include "crutchgait/gait/pattern.hpp"
 #include "crutchgait/gait/solve.hpp"
+#include "crutchgait/user_error.hpp"
 #include "crutchgait/io/config_file.hpp"
 #include "crutchgait/io/result_folder.hpp"
 
@@ -58,9 +61,36 @@ py::dict solveConfig(const std::string& toml, const std::string& source, const s
   return out;
 }
 
+/// Every gait pattern: its name, description and, for an injured side, the swing windows of each contact.
+py::list gaitPatterns(const std::string& injured_side) {
+  const std::optional<gait::Side> side = gait::choiceNamed<gait::Side>(injured_side);
+  if (!side) throw UserError("", "injured_side", "'" + injured_side + "'", "'right' or 'left'");
+  py::list out;
+  for (const gait::GaitPattern* p : gait::registeredPatterns()) {
+    const gait::ContactSchedule schedule = p->schedule(*side);
+    py::dict swing, bears;
+    for (gait::Limb limb : gait::kLimbs) {
+      const std::string contact = gait::limbName(limb);
+      py::list windows;
+      for (const gait::Window& w : schedule.swing(limb)) windows.append(py::make_tuple(w.start, w.end));
+      swing[py::str(contact)] = windows;
+      bears[py::str(contact)] = schedule.bearsWeight(limb);
+    }
+    py::dict d;
+    d["name"] = p->name();
+    d["description"] = p->description();
+    d["swing"] = swing;
+    d["bears_weight"] = bears;
+    out.append(d);
+  }
+  return out;
+}
+
 }  // namespace
 
 void bindGait(py::module_& m) {
+  m.def("gait_patterns", &gaitPatterns, py::arg("injured_side") = "right",
+        "Every gait pattern with its contact schedule (swing windows per contact, fractions of the cycle).");
   m.def("solve_config", &solveConfig, py::arg("toml"), py::arg("source"), py::arg("base_dir"),
         py::arg("output"), py::arg("overwrite"), py::arg("progress"),
         "Validate, solve and write the result folder of a configuration given as TOML text.");

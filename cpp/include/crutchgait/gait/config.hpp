@@ -1,10 +1,13 @@
 // Every choice of a crutch-gait run, with the defaults that make a minimal configuration a valid run.
-// Read and validated from TOML by crutchgait::io (config_file.hpp); the same object is built from Python.
+// Read and validated from TOML by the run layer (run/config_file.hpp); the same object is built from Python.
+// Choices are typed (choices.hpp); buildGaitProblem rejects a value outside its table.
 #pragma once
 
 #include <map>
 #include <string>
 #include <variant>
+
+#include "crutchgait/gait/choices.hpp"
 
 namespace crutchgait::gait {
 
@@ -12,26 +15,26 @@ struct ModelConfig {
   std::string subject = "female_160cm_60kg";  ///< a reference subject, or "custom" (height/mass/sex)
   double height = 0.0;                        ///< m (custom subject)
   double mass = 0.0;                          ///< kg (custom subject)
-  std::string sex = "female";                 ///< custom subject
+  Sex sex = Sex::Female;                      ///< custom subject
   std::string file;                           ///< a full model file instead of a subject
-  std::string dimension = "2d";               ///< 2d, 2.5d, 3d
+  Dimension dimension = Dimension::D2;
   double crutch_length = 0.0;                 ///< handgrip to tip, m; 0 = default from height
   double crutch_mass = 0.5;                   ///< kg
 };
 
 struct GaitPatternConfig {
-  std::string pattern = "swing-through";  ///< swing-through, three-point
-  std::string injured_side = "right";     ///< left, right
+  Pattern pattern = Pattern::SwingThrough;
+  Side injured_side = Side::Right;
   double stride = 1.0;                    ///< m
   double speed = 0.6;                     ///< m/s
-  std::string periodicity = "full";       ///< full: all states but forward translation; relaxed: +-tolerance
+  Periodicity periodicity = Periodicity::Full;  ///< full: all states but the forward translation
   double relaxed_tolerance_deg = 10.0;
 };
 
 struct ActuationConfig {
-  std::string type = "torque_tau";  ///< torque_tau, torque_jerk, mtg
+  Actuation type = Actuation::TorqueTau;
   std::string mtg_set = "default";  ///< an MTG parameter set in models/mtg; default: by the subject's sex
-  bool activation_dynamics = false;
+  bool activation_dynamics = false;  ///< mtg: activations as states driven by excitations
   double residual_force_bound = 5.0;       ///< N, pelvis translations
   double residual_moment_bound = 5.0;      ///< N m, pelvis rotations
   double max_torque = 300.0;               ///< N m, bound of ideal joint torques
@@ -39,14 +42,14 @@ struct ActuationConfig {
 };
 
 struct WeightBearingConfig {
-  std::string mode = "bounded";    ///< bounded: the bounds below; free: the solver decides
+  WeightBearingMode mode = WeightBearingMode::Bounded;
   double injured_foot_max = 0.3;   ///< fraction of body weight (three-point)
   double injured_foot_min = 0.15;  ///< held while the healthy foot swings (three-point)
   double crutch_max = 1.5;         ///< per crutch, fraction of body weight
 };
 
 struct ContactConfig {
-  std::string grf = "model";      ///< model: GRF from the contact laws; controls: GRF controls + matching
+  GrfFormulation grf = GrfFormulation::Model;
   double foot_stiffness = 1.0e6;  ///< N/m^2, Hunt-Crossley plane-strain modulus
   double foot_dissipation = 2.0;  ///< s/m
   double foot_friction = 0.8;     ///< dynamic friction coefficient
@@ -72,7 +75,7 @@ struct ObjectiveConfig {
 };
 
 struct GuessConfig {
-  std::string type = "parametric";  ///< parametric, solution (a previous result), motion (a .mot/.sto/.csv)
+  GuessType type = GuessType::Parametric;
   std::string file;
 };
 

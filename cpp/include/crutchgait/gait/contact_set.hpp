@@ -1,43 +1,42 @@
 // The ground contacts of a crutch-gait model: contact spheres under each foot (the model's named points
-// with a radius on the calcn/toes bodies) and the tip of each crutch, with their contact laws. Evaluated per
-// node, templated on the scalar, after forward kinematics with (q, qd).
+// with a radius on the calcn/toes bodies) and the tip of each crutch, each with its contact law. Evaluated
+// per node, templated on the scalar, after forward kinematics with (q, qd).
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
-#include "crutchgait/biomech/crutch_contact.hpp"
-#include "crutchgait/biomech/foot_contact.hpp"
+#include "crutchgait/gait/choices.hpp"
 #include "crutchgait/gait/config.hpp"
+#include "crutchgait/gait/contact_law.hpp"
 #include "crutchgait/gait/schedule.hpp"
 #include "crutchgait/multibody/inverse_dynamics.hpp"
+#include "crutchgait/multibody/kinematics.hpp"
 
 namespace crutchgait::gait {
-
-struct ContactSphere {
-  int point;  ///< model point index (the sphere centre)
-  int body;
-  multibody::Vec3 location;  ///< centre in the body frame
-  double radius;
-};
 
 /// One foot or one crutch.
 struct Contact {
   std::string name;  ///< foot_r, foot_l, crutch_r, crutch_l
-  std::string kind;  ///< foot, crutch
-  std::string side;  ///< right, left
-  std::string role;  ///< healthy, injured, crutch
-  ContactGroup group;
+  ContactKind kind;
+  Side side;
+  ContactRole role;
+  Limb limb;
   std::vector<ContactSphere> spheres;  ///< feet: all spheres; crutch: the tip
   int axis_point = -1;                 ///< crutch: the point up the shaft defining the axis
+  std::shared_ptr<const ContactLaw> law;
 };
 
 struct ContactSet {
-  std::vector<Contact> contacts;
-  biomech::SphereContactParameters foot;
-  biomech::CrutchContactParameters crutch;
+  std::vector<Contact> contacts;  ///< in Limb order: foot_r, foot_l, crutch_r, crutch_l
   int sphereCount() const;
   int index(const std::string& name) const;  ///< throws naming the valid contacts
+  const Contact& of(Limb limb) const { return contacts[static_cast<int>(limb)]; }
+  /// Global sphere index of the first sphere of contact c.
+  int firstSphere(int c) const;
+  /// Global sphere index -> contact index.
+  std::vector<int> sphereOwners() const;
 };
 
 /// True when every named point of the model moves in the sagittal (x-y) plane only (the 2D models): then
@@ -47,8 +46,7 @@ struct ContactSet {
 bool isSagittal(const multibody::Model& model);
 
 /// Finds the feet and crutches of a crutch-gait model (throws naming what is missing).
-ContactSet contactSetFor(const multibody::Model& model, const std::string& injured_side,
-                         const ContactConfig& config);
+ContactSet contactSetFor(const multibody::Model& model, Side injured_side, const ContactConfig& config);
 
 /// Contact forces at one state: one ExternalForce per sphere (for inverse dynamics), the resultant per
 /// contact, and the height of the lowest point of every sphere (for clearance constraints).
@@ -68,51 +66,41 @@ template <class S>
 void evaluateContacts(const multibody::Model& model, const multibody::Data<S>& data, const ContactSet& set,
                       ContactState<S>& out) {
   using multibody::Vector3;
-  out.external.clear();
-  out.resultant.clear();
-  out.application.clear();
-  out.clearance.clear();
-  out.centre_velocity.clear();
-  out.contact_point_velocity.clear();
+  out = ContactState<S>();
   for (const Contact& contact : set.contacts) {
     Vector3<S> total = Vector3<S>::Zero();
     for (const ContactSphere& sphere : contact.spheres) {
       const Vector3<S> local = sphere.location.template cast<S>();
-      const Vector3<S> centre = multibody::bodyPointPosition<S>(model, data, sphere.body, local);
-      const Vector3<S> velocity = multibody::bodyPointVelocity<S>(model, data, sphere.body, local);
+      SphereMotion<S> motion;
+      motion.centre = multibody::bodyPointPosition<S>(model, data, sphere.body, local);
+      motion.centre_velocity = multibody::bodyPointVelocity<S>(model, data, sphere.body, local);
       const int link = model.bodyFrames()[sphere.body].link;
-      const Vector3<S> omega = data.world_rotation[link] * data.omega[link];
-      Vector3<S> force, point;
-      if (contact.kind == "foot") {
-        const auto f = biomech::sphereContactForce<S>(set.foot, centre, velocity, omega, sphere.radius);
-        force = f.force;
-        point = f.point;
-      } else {
-        // The axial law acts at the bottom of the rubber tip.
-        const Vector3<S> down = Vector3<S>(S(0), S(-sphere.radius), S(0));
-        const Vector3<S> bottom = centre + down;
-        // Penetration from the bottom of the tip, direction along the crutch axis (tip centre -> axis point):
-        // shifting the axis point by the same offset keeps the law's direction on the shaft.
-        const Vector3<S> axis_point = multibody::pointPosition<S>(model, data, contact.axis_point) + down;
-        const auto f =
-            biomech::crutchContactForce<S>(set.crutch, bottom, velocity + omega.cross(down), axis_point);
-        force = f.force;
-        point = bottom;
-      }
+      motion.angular_velocity = data.world_rotation[link] * data.omega[link];
+      motion.radius = sphere.radius;
+      if (contact.law->usesAxis()) motion.axis_point = multibody::pointPosition<S>(model, data, contact.axis_point);
+      const SphereLoad<S> load = contact.law->load(motion);
       multibody::ExternalForce<S> e;
       e.body = sphere.body;
       e.point = local;
-      e.force = force;
-      e.moment = (point - centre).cross(force);
+      e.force = load.force;
+      e.moment = (load.point - motion.centre).cross(load.force);
       out.external.push_back(e);
-      out.application.push_back(point);
-      out.clearance.push_back(centre.y() - S(sphere.radius));
-      out.centre_velocity.push_back(velocity);
-      out.contact_point_velocity.push_back(velocity + omega.cross(point - centre));
-      total += force;
+      out.application.push_back(load.point);
+      out.clearance.push_back(motion.centre.y() - S(sphere.radius));
+      out.centre_velocity.push_back(motion.centre_velocity);
+      out.contact_point_velocity.push_back(motion.centre_velocity +
+                                           motion.angular_velocity.cross(load.point - motion.centre));
+      total += load.force;
     }
     out.resultant.push_back(total);
   }
 }
+
+/// The resultant of one contact's sphere forces reduced to a force at its centre of pressure (the
+/// vertical-force weighted mean of the contact points, biomech::footWrench) plus a free moment about it.
+struct ContactWrench {
+  Eigen::Vector3d force, point, torque;
+};
+ContactWrench contactWrench(const ContactSet& set, int contact, const ContactState<double>& state);
 
 }  // namespace crutchgait::gait

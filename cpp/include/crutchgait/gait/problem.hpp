@@ -2,13 +2,18 @@
 // one full gait cycle), its mesh, scaling and initial guess. docs/gait.md states the formulation.
 #pragma once
 
+#include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
-#include "crutchgait/biomech/mtg.hpp"
+#include "crutchgait/gait/actuation/actuation.hpp"
 #include "crutchgait/gait/config.hpp"
 #include "crutchgait/gait/contact_set.hpp"
+#include "crutchgait/gait/objective_term.hpp"
+#include "crutchgait/gait/path_constraint.hpp"
+#include "crutchgait/gait/pattern.hpp"
 #include "crutchgait/gait/schedule.hpp"
 #include "crutchgait/multibody/model.hpp"
 #include "crutchgait/ocp/guess.hpp"
@@ -18,51 +23,75 @@
 
 namespace crutchgait::gait {
 
-/// Where each group of variables sits in the state and control vectors (-1: absent).
+/// Where the generic variables sit: x = [q, qd, actuation states, vertical GRF per contact],
+/// u = [actuation controls, vertical GRF rates, (horizontal GRF controls), pelvis residuals].
 struct VariableLayout {
   int nq = 0;
-  int q = 0, qd = 0, qdd_state = -1, tau_state = -1, grf_state = -1;      ///< states
-  int qdd_control = -1, jerk = -1, tau_rate = -1, tau_control = -1;       ///< controls
-  int activation_positive = -1, activation_negative = -1, grf_rate = -1;  ///< controls
-  /// contact.grf = "controls": horizontal GRF per contact as controls (x for every contact, then z unless
-  /// planar); the vertical one is the `<contact>_fy` state in both formulations.
-  int grf_x = -1, grf_z = -1;
-  /// Residual actuators of the root coordinates (controls, tied to the root's inverse dynamics by equality
-  /// constraints, so that their penalty is convex in its own variables).
-  int residual = -1;
+  int q = 0, qd = 0, grf_state = 0;     ///< states
+  int grf_rate = 0, residual = 0;       ///< controls
+  std::optional<int> grf_x, grf_z;      ///< contact.grf = "controls": x per contact, z unless planar
   int states = 0, controls = 0;
 };
 
-struct GaitProblem {
+/// A rule that changes the bounds of a node (e.g. the injured foot's minimum load in part of the cycle).
+using NodeBoundsRule = std::function<void(const ocp::NodeInfo&, ocp::NodeBounds&)>;
+
+/// Built once by buildGaitProblem, then constant. Not copyable or movable: its node functions capture its
+/// address (a copy would point back at the original).
+class GaitProblem {
+ public:
+  GaitProblem() = default;
+  GaitProblem(const GaitProblem&) = delete;
+  GaitProblem& operator=(const GaitProblem&) = delete;
+  GaitProblem(GaitProblem&&) = delete;
+  GaitProblem& operator=(GaitProblem&&) = delete;
+
   GaitConfig config;
   std::shared_ptr<const multibody::Model> model;
+  const GaitPattern* pattern = nullptr;
+  ActuationModel actuation;
   ContactSet contacts;
   ContactSchedule schedule;
   VariableLayout layout;
-  std::vector<int> actuated;          ///< coordinate indices with actuators (all but the pelvis)
-  std::vector<int> root;              ///< pelvis coordinates (residual actuators only)
-  std::vector<biomech::MtgPair> mtg;  ///< one per actuated coordinate (mtg actuation)
-  double body_weight = 0.0;           ///< N
-  double system_weight = 0.0;         ///< N, body plus crutches
-  double duration = 0.0;              ///< s, stride / speed
-  double torque_scale = 0.0;          ///< N m, normalizes the effort term
-  bool sagittal = false;              ///< isSagittal(model): 2D, both crutches in one plane
+  std::vector<int> actuated;  ///< coordinate indices with actuators (all but the pelvis)
+  std::vector<int> root;      ///< pelvis coordinates (residual actuators only)
+  double body_weight = 0.0;    ///< N
+  double system_weight = 0.0;  ///< N, body plus crutches
+  double duration = 0.0;       ///< s, stride / speed
+  double torque_scale = 0.0;   ///< N m, normalizes the effort term
+  bool sagittal = false;       ///< isSagittal(model): 2D, both crutches in one plane
+
+  std::vector<PathConstraintGroup> path_groups;  ///< in declaration order
+  std::vector<ObjectiveTerm> objective_terms;    ///< the taped ones (weight > 0)
+  std::vector<NodeBoundsRule> node_bounds_rules;
 
   ocp::Problem ocp;
   transcription::Mesh mesh;
   transcription::ScalingOptions scaling;
   ocp::Guess guess;
+
+  /// Declares a group's rows on the phase (and their magnitudes) and keeps it for the node function.
+  void addPathGroup(PathConstraintGroup group);
+  double residualBound(int coordinate) const;  ///< N or N m, by the coordinate's motion type
+  Side injuredSide() const { return config.gait.injured_side; }
+  const Contact& injuredFoot() const { return contacts.of(footOf(injuredSide())); }
 };
 
 /// Builds the model, the contact set and the optimal control problem of a configuration. `base_dir` resolves
-/// relative file names of the configuration (model file, guess file). Throws std::invalid_argument naming
-/// the key for configurations that cannot be built (e.g. an unknown MTG set).
+/// relative file names of the configuration (model file, guess file). Throws UserError naming the key for
+/// configurations that cannot be built (e.g. an unknown MTG set or a choice value outside its table).
 std::unique_ptr<GaitProblem> buildGaitProblem(const GaitConfig& config, const std::string& base_dir = ".");
 
 /// The model of a configuration (subject, custom subject or model file, in the configured dimension).
 multibody::ModelSpec modelSpecFor(const GaitConfig& config, const std::string& base_dir = ".");
 
 /// Mesh breaks at the schedule's window edges, `intervals` in total, distributed by segment length.
-transcription::Mesh scheduleMesh(const ContactSchedule& schedule, int intervals, int degree);
+transcription::Mesh scheduleMesh(const std::vector<double>& edges, int intervals, int degree);
+
+/// Kinematics, contact forces, inverse dynamics and actuator torques at one node.
+void evaluateNode(const GaitProblem& problem, const ocp::NodeInput<AD>& in, NodeContext& node);
+
+/// A path to a file of the configuration: absolute as given, else relative to `base_dir`.
+std::string resolveConfigPath(const std::string& file, const std::string& base_dir);
 
 }  // namespace crutchgait::gait

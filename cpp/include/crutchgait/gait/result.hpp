@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "crutchgait/gait/choices.hpp"
 #include "crutchgait/gait/config.hpp"
 #include "crutchgait/multibody/model.hpp"
 #include "crutchgait/nlp/ocp_solver.hpp"
@@ -25,11 +26,11 @@ struct TimeSeries {
 /// One ground contact (a foot or a crutch tip), in world coordinates (x forward, y up, z right).
 struct ContactTrajectory {
   std::string name;        ///< e.g. "foot_r", "crutch_l" — prefix of the OpenSim external-load columns
-  std::string kind;        ///< "foot" or "crutch"
-  std::string side;        ///< "right" or "left"
-  std::string role;        ///< "healthy" or "injured" (feet); "crutch"
+  ContactKind kind;
+  Side side;
+  ContactRole role;
   Eigen::MatrixXd force;   ///< samples x 3 [N], acting on the body
-  Eigen::MatrixXd point;   ///< samples x 3 [m]: centre of pressure (feet) or tip contact point (crutches)
+  Eigen::MatrixXd point;   ///< samples x 3 [m]: centre of pressure on the ground (biomech::footWrench)
   Eigen::MatrixXd torque;  ///< samples x 3 [N m]: free moment about `point`
 };
 

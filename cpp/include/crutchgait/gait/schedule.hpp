@@ -1,15 +1,24 @@
-// The contact schedule of a gait pattern: which contact groups swing when, as fractions of the cycle.
+// The contact schedule of a gait pattern: when each foot and each crutch swings, as fractions of the cycle.
 // The mesh is built so that every window edge is a mesh break, and swing is imposed per mesh interval.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
+#include "crutchgait/gait/choices.hpp"
+
 namespace crutchgait::gait {
 
-enum class ContactGroup { HealthyFoot, InjuredFoot, Crutches };
+/// The four ground contacts of a crutch-gait model, in the order of the contact set.
+enum class Limb { RightFoot, LeftFoot, RightCrutch, LeftCrutch };
+constexpr std::array<Limb, 4> kLimbs = {Limb::RightFoot, Limb::LeftFoot, Limb::RightCrutch, Limb::LeftCrutch};
+Limb footOf(Side side);
+Limb crutchOf(Side side);
+/// The contact's name: foot_r, foot_l, crutch_r, crutch_l.
+std::string limbName(Limb limb);
 
-/// A swing window [start, end] of the normalized cycle time s in [0, 1].
+/// A window (start, end) of the normalized cycle time s in [0, 1].
 struct Window {
   double start;
   double end;
@@ -17,22 +26,19 @@ struct Window {
 };
 
 struct ContactSchedule {
-  std::string pattern;
-  std::vector<Window> healthy_foot_swing;
-  std::vector<Window> injured_foot_swing;
-  std::vector<Window> crutch_swing;
-  bool injured_foot_bears_weight = true;  ///< false: the injured foot stays in the air all cycle
-  /// Where the injured foot must carry at least its minimum share (three-point: while the healthy foot
-  /// swings).
-  std::vector<Window> injured_foot_loaded;
+  std::array<std::vector<Window>, 4> swing_windows;  ///< per Limb
+  /// Feet that stay in the air all cycle (swing-through: the injured foot).
+  std::array<bool, 4> bears_weight = {true, true, true, true};
 
-  const std::vector<Window>& swing(ContactGroup group) const;
-  bool inSwing(ContactGroup group, double s) const;
-  /// Window edges in (0, 1), sorted, without duplicates: the mesh breaks the schedule needs.
-  std::vector<double> edges() const;
+  const std::vector<Window>& swing(Limb limb) const { return swing_windows[static_cast<int>(limb)]; }
+  void setSwing(Limb limb, std::vector<Window> windows) { swing_windows[static_cast<int>(limb)] = windows; }
+  bool inSwing(Limb limb, double s) const;
+  bool bearsWeight(Limb limb) const { return bears_weight[static_cast<int>(limb)]; }
+  /// Both crutches swing in the same windows: they move as a pair (symmetric in a sagittal model).
+  bool crutchesPaired() const;
+  /// Window edges in (0, 1), sorted, without duplicates, plus `extra` edges of the pattern's own windows:
+  /// the mesh breaks the schedule needs.
+  std::vector<double> edges(const std::vector<Window>& extra = {}) const;
 };
-
-/// The schedule of "swing-through" or "three-point" (design section 9; docs/gait.md).
-ContactSchedule scheduleFor(const std::string& pattern);
 
 }  // namespace crutchgait::gait

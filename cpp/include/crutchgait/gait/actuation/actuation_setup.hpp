@@ -1,0 +1,70 @@
+// What every actuation model of the gait problem shares: what it is built from, how it declares its
+// variables, and the trajectories its guess columns are made of. A model owns the states after the
+// positions and speeds (x = [q, qd, model states, ...]) and the first controls (u = [model controls, ...]).
+#pragma once
+
+#include <Eigen/Core>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "crutchgait/biomech/mtg.hpp"
+#include "crutchgait/ocp/guess.hpp"
+#include "crutchgait/ocp/problem.hpp"
+
+namespace crutchgait::gait {
+
+struct GaitResult;
+
+struct ActuationSetup {
+  std::vector<std::string> coordinates;  ///< every coordinate of the model, in order
+  std::vector<int> actuated;             ///< the actuated ones (all but the pelvis)
+  double torque_scale = 1.0;             ///< N m, normalizes torques in the effort term
+  double max_torque = 300.0;             ///< N m, ideal torque bound
+  std::vector<biomech::MtgPair> mtg;     ///< one per actuated coordinate (mtg)
+  bool activation_dynamics = false;      ///< mtg
+  int nq() const { return static_cast<int>(coordinates.size()); }
+  int na() const { return static_cast<int>(actuated.size()); }
+  const std::string& actuatedName(int k) const { return coordinates[actuated[k]]; }
+};
+
+/// Declares a model's states or controls with their bounds and scaling magnitudes.
+class VariableDeclarer {
+ public:
+  VariableDeclarer(ocp::Phase& phase, std::map<std::string, double>& magnitudes)
+      : phase_(phase), magnitudes_(magnitudes) {}
+  void state(const std::string& name, ocp::Bounds bounds, double magnitude = 0.0);
+  void control(const std::string& name, ocp::Bounds bounds, double magnitude = 0.0);
+
+ private:
+  ocp::Phase& phase_;
+  std::map<std::string, double>& magnitudes_;
+};
+
+/// Joint accelerations, as states (torque_jerk) or controls: "<coordinate>_accel".
+inline constexpr double kAccelerationBound = 1000.0;     // rad/s^2 or m/s^2
+inline constexpr double kAccelerationMagnitude = 20.0;  // scaling
+void declareAccelerationStates(const ActuationSetup& setup, VariableDeclarer& d);
+void declareAccelerationControls(const ActuationSetup& setup, VariableDeclarer& d);
+/// Ideal joint torques "<coordinate>_torque" of the actuated coordinates.
+void declareTorqueStates(const ActuationSetup& setup, VariableDeclarer& d);
+void declareTorqueControls(const ActuationSetup& setup, VariableDeclarer& d);
+
+/// The guess's trajectories at its samples (rows), from which a model fills its columns.
+struct GuessTrajectories {
+  Eigen::MatrixXd q, qd, qdd, jerk;  ///< samples x nq
+  Eigen::MatrixXd tau, tau_rate;     ///< samples x actuated: inverse dynamics within the torque bound
+};
+
+/// Sets column `name` of a phase guess to column j of `values`.
+void setGuessColumn(ocp::PhaseGuess& guess, const std::string& name, const Eigen::MatrixXd& values, int j);
+
+/// sum_k (tau_k / scale)^2: the effort of ideal torques.
+template <class S, class Torques>
+S squaredTorqueEffort(const Torques& torques, double scale) {
+  S effort(0);
+  for (int k = 0; k < static_cast<int>(torques.size()); ++k) effort += (torques[k] / scale) * (torques[k] / scale);
+  return effort;
+}
+
+}  // namespace crutchgait::gait

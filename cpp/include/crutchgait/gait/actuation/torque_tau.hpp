@@ -1,0 +1,59 @@
+// Ideal joint torques as states, driven by their rates (controls): torques are continuous in time, and the
+// jerk weight penalizes the torque rates. Accelerations are controls.
+#pragma once
+
+#include "crutchgait/gait/actuation/actuation_setup.hpp"
+#include "crutchgait/gait/choices.hpp"
+
+namespace crutchgait::gait {
+
+class TorqueTauActuation {
+ public:
+  static Choice<Actuation> choice() {
+    return {Actuation::TorqueTau, "torque_tau", "ideal joint torques as states, their rates as controls"};
+  }
+  TorqueTauActuation() = default;
+  explicit TorqueTauActuation(ActuationSetup setup) : s_(std::move(setup)) {}
+
+  int stateCount() const { return s_.na(); }
+  int controlCount() const { return s_.nq() + s_.na(); }
+  void declareStates(VariableDeclarer& d) const { declareTorqueStates(s_, d); }
+  void declareControls(VariableDeclarer& d) const;
+  template <class S>
+  void derivatives(const ocp::Vector<S>& /*x*/, const ocp::Vector<S>& u, ocp::Vector<S>& xdot) const {
+    xdot.segment(s_.nq(), s_.nq()) = u.segment(0, s_.nq());
+    xdot.segment(2 * s_.nq(), s_.na()) = u.segment(s_.nq(), s_.na());
+  }
+  template <class S>
+  ocp::Vector<S> accelerations(const ocp::Vector<S>& /*x*/, const ocp::Vector<S>& u) const {
+    return u.segment(0, s_.nq());
+  }
+  template <class S>
+  S torque(const ocp::Vector<S>& x, const ocp::Vector<S>& /*u*/, const ocp::Vector<S>& /*q*/,
+           const ocp::Vector<S>& /*qd*/, int k) const {
+    return x[2 * s_.nq() + k];
+  }
+  template <class S, class Torques>
+  S effort(const ocp::Vector<S>& /*x*/, const ocp::Vector<S>& /*u*/, const Torques& torques) const {
+    return squaredTorqueEffort<S>(torques, s_.torque_scale);
+  }
+  /// Torque rates, relative to 10 torque scales per second.
+  template <class S>
+  S jerk(const ocp::Vector<S>& /*x*/, const ocp::Vector<S>& u) const {
+    S sum(0);
+    for (int k = 0; k < s_.na(); ++k) {
+      const S r = u[s_.nq() + k] / (10.0 * s_.torque_scale);
+      sum += r * r;
+    }
+    return sum;
+  }
+  void guessColumns(const GuessTrajectories& t, ocp::PhaseGuess& guess) const;
+  void prepareResult(GaitResult&, int) const {}
+  void recordSample(int, const Eigen::VectorXd&, const Eigen::VectorXd&, const Eigen::VectorXd&,
+                    const Eigen::VectorXd&, GaitResult&) const {}
+
+ private:
+  ActuationSetup s_;
+};
+
+}  // namespace crutchgait::gait
