@@ -161,7 +161,7 @@ TEST_CASE("every configuration builds: variables and constraints are named and c
         CAPTURE(pattern);
         const auto g = gait::buildGaitProblem(
             config(std::string("[model]\ndimension = \"") + dimension + "\"\n[actuation]\ntype = \"" +
-                   actuation + "\"\n[gait]\npattern = \"" + pattern + "\"\n[mesh]\nintervals = 8\n"));
+                   actuation + "\"\n[gait]\npattern = \"" + pattern + "\"\n[mesh]\nintervals = 10\n"));
         const ocp::Phase& phase = g->ocp.phase(0);
         CHECK(static_cast<int>(phase.states().size()) == g->layout.states);
         CHECK(static_cast<int>(phase.controls().size()) == g->layout.controls);

@@ -102,8 +102,8 @@ CycleMotion parametricMotion(const GaitProblem& g) {
   motion.s = Eigen::VectorXd::LinSpaced(kSamples + 1, 0.0, 1.0);
   motion.q.resize(kSamples + 1, m.nq());
   motion.grf.resize(kSamples + 1, static_cast<int>(g.contacts.contacts.size()));
-  Eigen::VectorXd q = reference;
   const int tx = m.coordinateIndex("pelvis_tx");
+  auto sampleCycle = [&](Eigen::VectorXd q) {
   for (int k = 0; k <= kSamples; ++k) {
     const double s = motion.s[k];
     q[tx] = stride * s;
@@ -141,6 +141,14 @@ CycleMotion parametricMotion(const GaitProblem& g) {
     motion.q.row(k) = q.transpose();
     motion.grf.row(k) = split.transpose();
   }
+  };
+  // Each sample's inverse kinematics starts from the previous one. Where that path ends on another branch
+  // than it began (a limb that swings across the cycle's end), a second pass starts from where the first
+  // ended, so that the guess is periodic.
+  sampleCycle(reference);
+  Eigen::RowVectorXd gap = motion.q.row(kSamples) - motion.q.row(0);
+  gap[tx] = 0.0;
+  if (gap.cwiseAbs().maxCoeff() > 1e-6) sampleCycle(motion.q.row(kSamples).transpose());
   return motion;
 }
 

@@ -1,9 +1,9 @@
-// Two-point gait: each crutch moves with the opposite foot, left crutch with the right foot, then right
-// crutch with the left foot, like the arm swing of normal walking; the injured foot within its
-// weight-bearing limits.
+// Two-point gait: each crutch moves with the opposite foot, like the arm swing of normal walking: the
+// injured foot with the opposite crutch, then the healthy foot with the crutch on the injured side (injured
+// right: right foot and left crutch, then left foot and right crutch); the injured foot within its
+// weight-bearing limits. No minimum load on the injured foot: it sits at its cap while the healthy foot
+// swings anyway, and a minimum made the 0.5 m/s case end locally infeasible (the foot lifted at one node).
 #include "crutchgait/gait/pattern.hpp"
-#include "crutchgait/gait/problem.hpp"
-#include "pattern_constraints.hpp"
 
 namespace crutchgait::gait {
 
@@ -16,20 +16,16 @@ class TwoPoint final : public GaitPattern {
   Pattern id() const override { return Pattern::TwoPoint; }
   std::string name() const override { return "two-point"; }
   std::string description() const override {
-    return "each crutch with the opposite foot: left crutch and right foot, then right crutch and left foot";
+    return "each crutch with the opposite foot, the injured foot first";
   }
 
-  ContactSchedule schedule(Side /*injured*/) const override {
+  ContactSchedule schedule(Side injured) const override {
     ContactSchedule s;
-    s.setSwing(Limb::LeftCrutch, {kFirst});
-    s.setSwing(Limb::RightFoot, {kFirst});
-    s.setSwing(Limb::RightCrutch, {kSecond});
-    s.setSwing(Limb::LeftFoot, {kSecond});
+    s.setSwing(footOf(injured), {kFirst});
+    s.setSwing(crutchOf(opposite(injured)), {kFirst});
+    s.setSwing(footOf(opposite(injured)), {kSecond});
+    s.setSwing(crutchOf(injured), {kSecond});
     return s;
-  }
-
-  void addConstraints(GaitProblem& g) const override {
-    addMinimumInjuredLoad(g, g.schedule.swing(footOf(opposite(g.injuredSide()))));
   }
 };
 

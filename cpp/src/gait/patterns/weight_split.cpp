@@ -39,6 +39,9 @@ Eigen::VectorXd GaitPattern::staticWeightSplit(const GaitProblem& g, double s) c
     const WeightBearingConfig& wb = g.config.weight_bearing;
     injured_share = wb.mode == WeightBearingMode::Bounded ? 0.5 * (wb.injured_foot_min + wb.injured_foot_max) : 0.3;
     injured_share *= g.body_weight / w;
+    // Crutches that move on their own (four-, two-point): the injured foot's share ramps in and out like the
+    // other contacts' loads.
+    if (!g.schedule.crutchesPaired()) injured_share *= loadWeight(g.schedule, injured, s);
   }
   // The other contacts by their load weights, each crutch half as much as a foot.
   Eigen::VectorXd weight = Eigen::VectorXd::Zero(nc);
