@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "crutchgait/gait/problem.hpp"
-#include "crutchgait/io/config_file.hpp"
+#include "crutchgait/run/config_file.hpp"
 #include "crutchgait/transcription/transcription.hpp"
 
 using namespace crutchgait;
@@ -30,7 +30,7 @@ double millisecondsPerCall(F&& f) {
 }
 
 void profile(const std::string& path) {
-  const auto config = io::readConfigFile(path);
+  const auto config = run::readConfigFile(path);
   const auto gp = gait::buildGaitProblem(config, ".");
   transcription::TranscriptionOptions options;
   options.scaling = gp->scaling;

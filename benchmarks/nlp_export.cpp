@@ -10,7 +10,7 @@
 
 #include "crutchgait/gait/problem.hpp"
 #include "crutchgait/gait/solve.hpp"
-#include "crutchgait/io/config_file.hpp"
+#include "crutchgait/run/config_file.hpp"
 #include "crutchgait/transcription/transcription.hpp"
 
 using namespace crutchgait;
@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
     std::cerr << "usage: crutchgait-nlp-export CONFIG.toml OUT.json\n";
     return 2;
   }
-  const gait::GaitConfig config = io::readConfigFile(argv[1]);
+  const gait::GaitConfig config = run::readConfigFile(argv[1]);
   const auto problem = gait::buildGaitProblem(config, ".");
   transcription::TranscriptionOptions options;
   options.scaling = problem->scaling;

@@ -5,12 +5,12 @@
 #include <string>
 #include <vector>
 
-#include "crutchgait/io/config_file.hpp"
+#include "crutchgait/run/config_file.hpp"
 
-using crutchgait::io::ConfigError;
-using crutchgait::io::configToToml;
-using crutchgait::io::parseConfigToml;
-using crutchgait::io::readConfigFile;
+using crutchgait::run::ConfigError;
+using crutchgait::run::configToToml;
+using crutchgait::run::parseConfigToml;
+using crutchgait::run::readConfigFile;
 
 namespace {
 

@@ -8,9 +8,9 @@
 #include "crutchgait/gait/guess.hpp"
 #include "crutchgait/gait/problem.hpp"
 #include "crutchgait/gait/solve.hpp"
-#include "crutchgait/io/config_file.hpp"
 #include "crutchgait/multibody.hpp"
 #include "crutchgait/nlp/derivative_check.hpp"
+#include "crutchgait/run/config_file.hpp"
 #include "crutchgait/transcription/transcription.hpp"
 
 using namespace crutchgait;
@@ -19,7 +19,7 @@ using gait::GaitConfig;
 namespace {
 
 GaitConfig config(const std::string& text) {
-  return io::parseConfigToml(text, "test.toml");
+  return run::parseConfigToml(text, "test.toml");
 }
 
 /// The central half of a swing window.

@@ -6,13 +6,13 @@
 
 #include "crutchgait/gait/physics_checks.hpp"
 #include "crutchgait/gait/solve.hpp"
-#include "crutchgait/io/config_file.hpp"
 #include "crutchgait/multibody.hpp"
+#include "crutchgait/run/config_file.hpp"
 
 using namespace crutchgait;
 
 TEST_CASE("2D swing-through, ideal torques, 20 intervals: optimal, and physically consistent") {
-  const gait::GaitConfig config = io::parseConfigToml("[mesh]\nintervals = 20\n", "ci.toml");
+  const gait::GaitConfig config = run::parseConfigToml("[mesh]\nintervals = 20\n", "ci.toml");
   const gait::GaitResult r = gait::solveGait(config);
   INFO(r.ocp.summary());
   REQUIRE(r.ocp.status_text == "optimal");

@@ -12,16 +12,17 @@
 #include <string>
 #include <vector>
 
-#include "crutchgait/io/config_file.hpp"
 #include "crutchgait/io/model_file.hpp"
-#include "crutchgait/io/result_folder.hpp"
-#include "crutchgait/io/synthetic_result.hpp"
 #include "crutchgait/multibody.hpp"
+#include "crutchgait/run/config_file.hpp"
+#include "crutchgait/run/result_folder.hpp"
+#include "crutchgait/run/synthetic_result.hpp"
 #include "xml_reader.hpp"
 
 namespace fs = std::filesystem;
 using crutchgait::gait::GaitResult;
 using namespace crutchgait::io;
+using namespace crutchgait::run;
 
 namespace {
 

@@ -11,9 +11,9 @@
 
 #include "crutchgait/gait/physics_checks.hpp"
 #include "crutchgait/gait/solve.hpp"
-#include "crutchgait/io/config_file.hpp"
 #include "crutchgait/io/reference_models.hpp"
-#include "crutchgait/io/result_folder.hpp"
+#include "crutchgait/run/config_file.hpp"
+#include "crutchgait/run/result_folder.hpp"
 
 namespace {
 
@@ -49,14 +49,14 @@ void printSummary(const crutchgait::gait::GaitResult& r, const std::string& fold
 }
 
 int solve(const std::string& config_path, std::string out, bool overwrite) {
-  const crutchgait::gait::GaitConfig config = crutchgait::io::readConfigFile(config_path);
+  const crutchgait::gait::GaitConfig config = crutchgait::run::readConfigFile(config_path);
   if (out.empty()) out = config.output.folder;
-  const std::string folder = crutchgait::io::uniqueResultFolder(out, overwrite || config.output.overwrite);
+  const std::string folder = crutchgait::run::uniqueResultFolder(out, overwrite || config.output.overwrite);
   crutchgait::gait::GaitSolveOptions options;
   options.base_dir = baseDir(config_path);
   options.progress = &std::cout;
   const crutchgait::gait::GaitResult result = crutchgait::gait::solveGait(config, options);
-  crutchgait::io::writeResultFolder(result, folder);
+  crutchgait::run::writeResultFolder(result, folder);
   printSummary(result, folder);
   return result.success() ? 0 : kSolverFailure;
 }
@@ -77,7 +77,7 @@ int main(int argc, char** argv) {
     }
     if (args[0] == "--check") {
       if (args.size() != 2) return userError(std::string("--check takes one CONFIG\n") + kUsage);
-      const auto config = crutchgait::io::readConfigFile(args[1]);
+      const auto config = crutchgait::run::readConfigFile(args[1]);
       crutchgait::gait::buildGaitProblem(config, baseDir(args[1]));
       std::cout << "OK: " << args[1] << " (" << config.gait.pattern << ", " << config.actuation.type << ", "
                 << config.model.dimension << ")\n";
@@ -106,7 +106,7 @@ int main(int argc, char** argv) {
       }
     }
     return solve(config, out, overwrite);
-  } catch (const crutchgait::io::ConfigError& e) {
+  } catch (const crutchgait::run::ConfigError& e) {
     return userError(e.what());
   } catch (const std::invalid_argument& e) {
     return userError(e.what());

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <vector>
 
-#include "xml_text.hpp"
+#include "crutchgait/io/xml_text.hpp"
 
 namespace crutchgait::io {
 

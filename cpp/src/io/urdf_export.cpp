@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "xml_text.hpp"
+#include "crutchgait/io/xml_text.hpp"
 
 namespace crutchgait::io {
 

@@ -1,4 +1,4 @@
-#include "xml_text.hpp"
+#include "crutchgait/io/xml_text.hpp"
 
 #include <cmath>
 #include <fstream>

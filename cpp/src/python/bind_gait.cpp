@@ -7,8 +7,8 @@
 
 #include "bindings.hpp"
 #include "crutchgait/gait/solve.hpp"
-#include "crutchgait/io/config_file.hpp"
-#include "crutchgait/io/result_folder.hpp"
+#include "crutchgait/run/config_file.hpp"
+#include "crutchgait/run/result_folder.hpp"
 
 namespace py = pybind11;
 
@@ -33,9 +33,9 @@ class PythonLineStream : public std::stringbuf {
 
 py::dict solveConfig(const std::string& toml, const std::string& source, const std::string& base_dir,
                      const std::string& output, bool overwrite, bool progress) {
-  const gait::GaitConfig config = io::parseConfigToml(toml, source);
-  const std::string folder = io::uniqueResultFolder(output.empty() ? config.output.folder : output,
-                                                    overwrite || config.output.overwrite);
+  const gait::GaitConfig config = run::parseConfigToml(toml, source);
+  const std::string folder = run::uniqueResultFolder(output.empty() ? config.output.folder : output,
+                                                     overwrite || config.output.overwrite);
   PythonLineStream buffer;
   std::ostream lines(&buffer);
   gait::GaitSolveOptions options;
@@ -45,7 +45,7 @@ py::dict solveConfig(const std::string& toml, const std::string& source, const s
   {
     py::gil_scoped_release release;  // Ctrl-C reaches the solver's own SIGINT handler: a clean "interrupted"
     result = gait::solveGait(config, options);
-    io::writeResultFolder(result, folder);
+    run::writeResultFolder(result, folder);
   }
   lines.flush();
   py::dict out;

@@ -5,10 +5,10 @@
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
-#include "crutchgait/io/config_file.hpp"
-#include "crutchgait/io/result_folder.hpp"
-#include "crutchgait/io/synthetic_result.hpp"
 #include "crutchgait/nlp/ipopt_solver.hpp"
+#include "crutchgait/run/config_file.hpp"
+#include "crutchgait/run/result_folder.hpp"
+#include "crutchgait/run/synthetic_result.hpp"
 
 namespace py = pybind11;
 
@@ -65,21 +65,21 @@ std::vector<std::string> availableLinearSolvers() {
 }  // namespace
 
 void bindIo(py::module_& m) {
-  py::register_exception<io::ConfigError>(m, "ConfigError", PyExc_ValueError);
+  py::register_exception<run::ConfigError>(m, "ConfigError", PyExc_ValueError);
   m.def(
       "parse_config",
       [](const std::string& text, const std::string& source) {
-        return io::configToToml(io::parseConfigToml(text, source));
+        return run::configToToml(run::parseConfigToml(text, source));
       },
       py::arg("text"), py::arg("source") = "<python>",
       "Validate configuration TOML; returns the complete configuration (every key) as TOML.");
   m.def(
-      "read_config", [](const std::string& path) { return io::configToToml(io::readConfigFile(path)); },
+      "read_config", [](const std::string& path) { return run::configToToml(run::readConfigFile(path)); },
       py::arg("path"), "Read and validate a configuration file; returns the complete configuration as TOML.");
-  m.def("default_config_toml", [] { return io::configToToml(gait::GaitConfig{}); });
+  m.def("default_config_toml", [] { return run::configToToml(gait::GaitConfig{}); });
   m.def("config_schema", [] {
     py::list out;
-    for (const io::ConfigKeyInfo& k : io::configSchema()) {
+    for (const run::ConfigKeyInfo& k : run::configSchema()) {
       py::dict d;
       d["path"] = k.path;
       d["type"] = k.type;
@@ -90,28 +90,28 @@ void bindIo(py::module_& m) {
     }
     return out;
   });
-  m.def("unique_result_folder", &io::uniqueResultFolder, py::arg("requested"), py::arg("overwrite") = false);
-  m.attr("RESULT_FORMAT_VERSION") = io::kResultFormatVersion;
+  m.def("unique_result_folder", &run::uniqueResultFolder, py::arg("requested"), py::arg("overwrite") = false);
+  m.attr("RESULT_FORMAT_VERSION") = run::kResultFormatVersion;
   m.attr("MODELS_DIR") = CRUTCHGAIT_MODELS_DIR;  // the source tree's models/ (a fallback for info)
   m.def("available_linear_solvers", &availableLinearSolvers,
         "Linear solvers this Ipopt can use here (MUMPS always; HSL/Pardiso when their libraries load).");
   m.def(
       "_write_synthetic_result",
       [](const std::string& dir, const std::string& dimension, bool mtg, bool success, int nodes) {
-        io::SyntheticResultOptions options;
+        run::SyntheticResultOptions options;
         options.dimension = dimension;
         options.mtg = mtg;
         options.success = success;
         options.nodes = nodes;
-        const gait::GaitResult r = io::syntheticGaitResult(options);
-        io::writeResultFolder(r, dir);
+        const gait::GaitResult r = run::syntheticGaitResult(options);
+        run::writeResultFolder(r, dir);
         return resultArrays(r);
       },
       py::arg("dir"), py::arg("dimension") = "2d", py::arg("mtg") = false, py::arg("success") = true,
       py::arg("nodes") = 41,
       "Write the result folder of a synthetic GaitResult (sine motion of a reference model, forces that "
       "carry "
-      "it; io/synthetic_result.hpp) and return its arrays in SI units (for tests).");
+      "it; run/synthetic_result.hpp) and return its arrays in SI units (for tests).");
 }
 
 }  // namespace crutchgait::python

@@ -1,4 +1,4 @@
-#include "crutchgait/io/config_file.hpp"
+#include "crutchgait/run/config_file.hpp"
 
 #include <toml++/toml.h>
 
@@ -13,9 +13,10 @@
 #include "crutchgait/biomech/human_model.hpp"
 #include "crutchgait/io/closest_name.hpp"
 
-namespace crutchgait::io {
+namespace crutchgait::run {
 
 using gait::GaitConfig;
+using io::closestName;
 
 ConfigError::ConfigError(std::string file, std::string key, const std::string& problem)
     : std::runtime_error(file + ": " + (key.empty() ? "" : key + ": ") + problem),
@@ -543,4 +544,4 @@ std::vector<ConfigKeyInfo> configSchema() {
   return out;
 }
 
-}  // namespace crutchgait::io
+}  // namespace crutchgait::run

@@ -8,7 +8,7 @@
 
 #include "crutchgait/gait/config.hpp"
 
-namespace crutchgait::io {
+namespace crutchgait::run {
 
 /// A configuration mistake. what() reads "<file>: <key>: <problem>".
 class ConfigError : public std::runtime_error {
@@ -41,4 +41,4 @@ struct ConfigKeyInfo {
 };
 std::vector<ConfigKeyInfo> configSchema();
 
-}  // namespace crutchgait::io
+}  // namespace crutchgait::run

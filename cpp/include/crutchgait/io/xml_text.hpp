@@ -1,4 +1,5 @@
-// Private helpers of the model exporters: lossless number text, XML escaping, unique names, file output.
+// Text helpers of the file writers (model exporters, result folder): lossless number text, XML escaping,
+// unique names, file output.
 #pragma once
 
 #include <Eigen/Core>

@@ -1,4 +1,4 @@
-#include "crutchgait/io/result_folder.hpp"
+#include "crutchgait/run/result_folder.hpp"
 
 #include <toml++/toml.h>
 
@@ -13,12 +13,12 @@
 #include <variant>
 
 #include "crutchgait/gait/physics_checks.hpp"
-#include "crutchgait/io/config_file.hpp"
 #include "crutchgait/io/model_file.hpp"
 #include "crutchgait/io/osim_export.hpp"
-#include "xml_text.hpp"
+#include "crutchgait/io/xml_text.hpp"
+#include "crutchgait/run/config_file.hpp"
 
-namespace crutchgait::io {
+namespace crutchgait::run {
 
 namespace fs = std::filesystem;
 using gait::GaitResult;
@@ -221,7 +221,7 @@ Table grfTable(const GaitResult& r) {
 }
 
 std::string headerValue(double v) {
-  return detail::number(v);
+  return io::detail::number(v);
 }
 
 /// OpenSim storage text (version 1): name line, key=value lines (OpenSim keeps unknown keys as metadata),
@@ -237,7 +237,7 @@ std::string storageText(const Table& t, const GaitResult& r) {
   out << "\n";
   for (Eigen::Index i = 0; i < t.values.rows(); ++i) {
     for (Eigen::Index j = 0; j < t.values.cols(); ++j)
-      out << (j ? "\t" : "") << detail::number(t.values(i, j));
+      out << (j ? "\t" : "") << io::detail::number(t.values(i, j));
     out << "\n";
   }
   return out.str();
@@ -272,7 +272,7 @@ std::string csvText(const Table& t) {
   out << "\n";
   for (Eigen::Index i = 0; i < t.values.rows(); ++i) {
     for (Eigen::Index j = 0; j < t.values.cols(); ++j)
-      out << (j ? "," : "") << detail::number(t.values(i, j));
+      out << (j ? "," : "") << io::detail::number(t.values(i, j));
     out << "\n";
   }
   return out.str();
@@ -297,9 +297,10 @@ std::string externalLoadsXml(const GaitResult& r, const multibody::Model& model)
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\" ?>\n<OpenSimDocument Version=\"40000\">\n"
       << "  <ExternalLoads name=\"crutchgait_grf\">\n    <objects>\n";
   for (const gait::ContactTrajectory& c : r.contacts) {
-    const std::string name = detail::xmlEscape(c.name);
+    const std::string name = io::detail::xmlEscape(c.name);
     out << "      <ExternalForce name=\"" << name << "\">\n"
-        << "        <applied_to_body>" << detail::xmlEscape(contactBody(c, model)) << "</applied_to_body>\n"
+        << "        <applied_to_body>" << io::detail::xmlEscape(contactBody(c, model))
+        << "</applied_to_body>\n"
         << "        <force_expressed_in_body>ground</force_expressed_in_body>\n"
         << "        <point_expressed_in_body>ground</point_expressed_in_body>\n"
         << "        <force_identifier>" << name << "_force_v</force_identifier>\n"
@@ -544,7 +545,7 @@ void writeResultFolder(const GaitResult& result, const std::string& dir) {
   const fs::path root(dir);
   std::vector<std::string> files;
   const auto write = [&](const std::string& name, const std::string& text, const std::string& what) {
-    detail::writeTextFile(text, (root / name).string(), what);
+    io::detail::writeTextFile(text, (root / name).string(), what);
     files.push_back(name);
   };
   for (const Table& t : tables) {
@@ -554,15 +555,15 @@ void writeResultFolder(const GaitResult& result, const std::string& dir) {
   write("external_loads.xml", externalLoadsXml(result, model), "OpenSim external loads");
   std::vector<std::string> warnings;
   try {
-    write("model.osim", modelToOsim(model), "OpenSim model");
-  } catch (const ExportError& e) {
+    write("model.osim", io::modelToOsim(model), "OpenSim model");
+  } catch (const io::ExportError& e) {
     warnings.push_back(std::string("model.osim not written: ") + e.what());
   }
-  write("model.toml", modelToToml(result.model), "model file");
+  write("model.toml", io::modelToToml(result.model), "model file");
   write("config.toml", configToToml(result.config), "configuration");
   files.push_back("result.json");
-  detail::writeTextFile(resultDocument(result, model, tables, files, warnings).dump(2) + "\n",
-                        (root / "result.json").string(), "result metadata");
+  io::detail::writeTextFile(resultDocument(result, model, tables, files, warnings).dump(2) + "\n",
+                            (root / "result.json").string(), "result metadata");
 }
 
-}  // namespace crutchgait::io
+}  // namespace crutchgait::run

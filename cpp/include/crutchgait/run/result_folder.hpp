@@ -8,7 +8,7 @@
 
 #include "crutchgait/gait/result.hpp"
 
-namespace crutchgait::io {
+namespace crutchgait::run {
 
 /// Version of the folder layout written by writeResultFolder (result.json "format_version"). Readers refuse
 /// versions above the one they know; it goes up whenever a file, a column or a key changes meaning.
@@ -27,4 +27,4 @@ std::string uniqueResultFolder(const std::string& requested, bool overwrite);
 /// result.json as text (pretty-printed), as writeResultFolder writes it; `files` lists the folder's files.
 std::string resultJson(const gait::GaitResult& result, const std::vector<std::string>& files);
 
-}  // namespace crutchgait::io
+}  // namespace crutchgait::run
