@@ -11,6 +11,7 @@ from ._core import __version__  # noqa: E402
 from .config import (  # noqa: E402
     Config,
     ConfigError,
+    UserError,
     config_schema,
     default_config,
     load_config,
@@ -35,6 +36,7 @@ __all__ = [
     "ModelError",
     "Result",
     "ResultError",
+    "UserError",
     "build_model",
     "config_schema",
     "default_config",

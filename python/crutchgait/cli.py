@@ -10,13 +10,11 @@ import platform
 import sys
 from pathlib import Path
 
+from ._core import UserError  # a mistake of the user: reported as one line, exit code 2
+
 EXIT_OK = 0
 EXIT_USER_ERROR = 2
 EXIT_SOLVER_FAILURE = 3
-
-
-class UserError(Exception):
-    """A mistake of the user: reported as one line, exit code 2."""
 
 
 def models_dir() -> Path | None:
@@ -198,18 +196,15 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv=None) -> int:
     args = build_parser().parse_args(argv)  # argparse itself exits with 2 on bad arguments
-    from . import ModelError, _core
-    from .config import ConfigError
+    from . import ModelError
     from .results import ResultError
 
     try:
         return args.run(args)
     except (
         UserError,
-        ConfigError,
         ResultError,
         ModelError,
-        _core.ModelFileError,
         FileNotFoundError,
         NotADirectoryError,
     ) as e:

@@ -10,7 +10,8 @@ from types import MappingProxyType
 
 from . import _core
 
-ConfigError = _core.ConfigError
+UserError = _core.UserError
+ConfigError = UserError  # the name of UserError before every layer used it
 
 
 class _Section:
@@ -79,7 +80,7 @@ class Config:
         for path, value in changes.items():
             section, _, key = path.partition(".")
             if not key:
-                raise ConfigError(f"<python>: {path}: expected a key path 'section.key'")
+                raise UserError(f"<python>: {path}: expected a key path 'section.key'")
             data.setdefault(section, {})[key] = value
         return parse_config(_to_toml(data), source=f"{self.source} (changed)")
 
@@ -112,7 +113,7 @@ def _value(v) -> str:
         return '"' + v.replace("\\", "\\\\").replace('"', '\\"') + '"'
     if isinstance(v, dict):
         return "{ " + ", ".join(f"{_key(k)} = {_value(x)}" for k, x in v.items()) + " }"
-    raise ConfigError(f"<python>: value {v!r}: expected a string, number, boolean or table")
+    raise UserError(f"<python>: value {v!r}: expected a string, number, boolean or table")
 
 
 def _key(k: str) -> str:
@@ -128,12 +129,12 @@ def _to_toml(data: dict) -> str:
 
 
 def parse_config(text: str, source: str = "<python>") -> Config:
-    """Validate configuration TOML text; a ConfigError names the key, the value and what was expected."""
+    """Validate configuration TOML text; a UserError names the key, the value and what was expected."""
     return Config(_core.parse_config(text, source), source)
 
 
 def load_config(path: str | Path) -> Config:
-    """Read and validate a configuration file (a missing file is a ConfigError too)."""
+    """Read and validate a configuration file (a missing file is a UserError too)."""
     return Config(_core.read_config(str(path)), str(path))
 
 

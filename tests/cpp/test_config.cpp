@@ -6,8 +6,9 @@
 #include <vector>
 
 #include "crutchgait/run/config_file.hpp"
+#include "crutchgait/user_error.hpp"
 
-using crutchgait::run::ConfigError;
+using crutchgait::UserError;
 using crutchgait::run::configToToml;
 using crutchgait::run::parseConfigToml;
 using crutchgait::run::readConfigFile;
@@ -17,7 +18,7 @@ namespace {
 std::string errorOf(const std::string& text) {
   try {
     parseConfigToml(text, "run.toml");
-  } catch (const ConfigError& e) {
+  } catch (const UserError& e) {
     return e.what();
   }
   return "no error";
@@ -59,7 +60,7 @@ TEST_CASE("a missing file names the file") {
   try {
     readConfigFile("/nonexistent/run.toml");
     FAIL("no error");
-  } catch (const ConfigError& e) {
+  } catch (const UserError& e) {
     CHECK(std::string(e.what()) ==
           "/nonexistent/run.toml: cannot read the configuration file (missing or not readable)");
   }
@@ -86,39 +87,35 @@ TEST_CASE("each kind of mistake gives its exact error") {
        "run.toml: objective.zzz: unknown key; valid keys here: 'accelerations', 'effort', 'foot_slip', "
        "'grf_rate', 'jerk', 'joint_power', 'residuals'"},
       // wrong types
-      {"[gait]\nstride = \"long\"\n", "run.toml: gait.stride: expected a number, got the string 'long'"},
-      {"[mesh]\nintervals = 50.5\n", "run.toml: mesh.intervals: expected an integer, got 50.5"},
-      {"[output]\nplots = 1\n", "run.toml: output.plots: expected true or false, got 1"},
-      {"gait = 3\n", "run.toml: gait: expected a table [gait], got 3"},
+      {"[gait]\nstride = \"long\"\n", "run.toml: gait.stride: value 'long': expected a number"},
+      {"[mesh]\nintervals = 50.5\n", "run.toml: mesh.intervals: value 50.5: expected an integer"},
+      {"[output]\nplots = 1\n", "run.toml: output.plots: value 1: expected true or false"},
+      {"gait = 3\n", "run.toml: gait: value 3: expected a table [gait]"},
       {"[gait]\npattern = 2\n",
-       "run.toml: gait.pattern: expected one of 'swing-through', 'three-point', got 2"},
+       "run.toml: gait.pattern: value 2: expected one of 'swing-through', 'three-point'"},
       {"[solver.ipopt]\nmu_init = [1, 2]\n",
-       "run.toml: solver.ipopt.mu_init: expected a string, integer or number, got an array"},
+       "run.toml: solver.ipopt.mu_init: value an array: expected a string, integer or number"},
       {"[actuation]\ntype = \"mtg\"\nweakness = 0.5\n",
-       "run.toml: actuation.weakness: expected a table of generator = factor, got 0.5"},
+       "run.toml: actuation.weakness: value 0.5: expected a table of generator = factor"},
       // values out of range or not among the choices
-      {"[gait]\nspeed = 0.0\n",
-       "run.toml: gait.speed: value 0.0 out of range: expected a number in [0.05, 3.0]"},
-      {"[gait]\nstride = -1\n",
-       "run.toml: gait.stride: value -1.0 out of range: expected a number in [0.1, 3.0]"},
-      {"[mesh]\ndegree = 0\n", "run.toml: mesh.degree: value 0 out of range: expected an integer in [1, 10]"},
-      {"[mesh]\nintervals = 3\n",
-       "run.toml: mesh.intervals: value 3 out of range: expected an integer in [4, 2000]"},
-      {"[solver]\ntolerance = 0\n",
-       "run.toml: solver.tolerance: value 0.0 out of range: expected a number in (0.0, 1.0]"},
+      {"[gait]\nspeed = 0.0\n", "run.toml: gait.speed: value 0.0: expected a number in [0.05, 3.0]"},
+      {"[gait]\nstride = -1\n", "run.toml: gait.stride: value -1.0: expected a number in [0.1, 3.0]"},
+      {"[mesh]\ndegree = 0\n", "run.toml: mesh.degree: value 0: expected an integer in [1, 10]"},
+      {"[mesh]\nintervals = 3\n", "run.toml: mesh.intervals: value 3: expected an integer in [4, 2000]"},
+      {"[solver]\ntolerance = 0\n", "run.toml: solver.tolerance: value 0.0: expected a number in (0.0, 1.0]"},
       {"[gait]\npattern = \"hopping\"\n",
-       "run.toml: gait.pattern: unknown value 'hopping': expected one of 'swing-through', 'three-point'"},
+       "run.toml: gait.pattern: value 'hopping': expected one of 'swing-through', 'three-point'"},
       {"[actuation]\ntype = \"muscles\"\n",
-       "run.toml: actuation.type: unknown value 'muscles': expected one of 'torque_tau', 'torque_jerk', "
+       "run.toml: actuation.type: value 'muscles': expected one of 'torque_tau', 'torque_jerk', "
        "'mtg'"},
       {"[model]\ndimension = \"4d\"\n",
-       "run.toml: model.dimension: unknown value '4d': expected one of '2d', '2.5d', '3d'"},
+       "run.toml: model.dimension: value '4d': expected one of '2d', '2.5d', '3d'"},
       {"[solver]\nlinear_solver = \"ma99\"\n",
-       "run.toml: solver.linear_solver: unknown value 'ma99': expected one of 'mumps', 'ma27', 'ma57', "
+       "run.toml: solver.linear_solver: value 'ma99': expected one of 'mumps', 'ma27', 'ma57', "
        "'ma77', "
        "'ma86', 'ma97', 'pardiso'"},
       {"[actuation]\ntype = \"mtg\"\n[actuation.weakness]\nknee_extension_r = 0\n",
-       "run.toml: actuation.weakness.knee_extension_r: value 0.0 out of range: expected a number > 0"},
+       "run.toml: actuation.weakness.knee_extension_r: value 0.0: expected a number > 0"},
       // inconsistent values
       {"[weight_bearing]\ninjured_foot_min = 0.4\ninjured_foot_max = 0.3\n",
        "run.toml: weight_bearing.injured_foot_min: value 0.4 is above weight_bearing.injured_foot_max = 0.3"},
@@ -143,7 +140,7 @@ TEST_CASE("each kind of mistake gives its exact error") {
        "generators "
        "(use mtg)"},
       {"[model]\nsubject = \"giant\"\n",
-       "run.toml: model.subject: unknown value 'giant': expected one of 'female_160cm_60kg', "
+       "run.toml: model.subject: value 'giant': expected one of 'female_160cm_60kg', "
        "'male_185cm_80kg', "
        "'custom'"},
       // syntax

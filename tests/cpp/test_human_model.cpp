@@ -9,6 +9,7 @@
 
 #include "crutchgait/biomech/human_model.hpp"
 #include "crutchgait/multibody.hpp"
+#include "crutchgait/user_error.hpp"
 
 using namespace crutchgait::biomech;
 using namespace crutchgait::multibody;
@@ -289,13 +290,14 @@ TEST_CASE("energy is conserved in a passive 3D simulation (RK4, no contact, no d
 TEST_CASE("reference subjects, dimension names and bad options give clear errors") {
   CHECK(referenceSubject("female_160cm_60kg").sex == Sex::Female);
   CHECK(referenceSubject("male_185cm_80kg").height_m == 1.85);
-  CHECK_THROWS_WITH_AS(referenceSubject("male_185cm"),
-                       doctest::Contains("'male_185cm'; valid names: 'female_160cm_60kg', 'male_185cm_80kg'"),
-                       std::invalid_argument);
+  CHECK_THROWS_WITH_AS(
+      referenceSubject("male_185cm"),
+      "subject: value 'male_185cm': expected a reference subject: 'female_160cm_60kg', 'male_185cm_80kg'",
+      crutchgait::UserError);
   for (const Dimension d : kDimensions) CHECK(parseDimension(dimensionName(d)) == d);
   CHECK(parseDimension("2.5D") == Dimension::D2_5);
-  CHECK_THROWS_WITH_AS(parseDimension("4d"), doctest::Contains("'4d'; expected '2d', '2.5d' or '3d'"),
-                       std::invalid_argument);
+  CHECK_THROWS_WITH_AS(parseDimension("4d"), "dimension: value '4d': expected '2d', '2.5d' or '3d'",
+                       crutchgait::UserError);
   const Subject s = referenceSubject("female_160cm_60kg");
   CHECK_THROWS_WITH_AS(buildHumanModelSpec(s, Dimension::D2, CrutchOptions{-0.1, 0.5, 0.4}),
                        doctest::Contains("length_m -0.1"), std::invalid_argument);

@@ -120,7 +120,7 @@ void checkError(const std::string& text, const std::string& entry, const std::st
   try {
     io::parseModelToml(text, "bad.toml");
     FAIL("no error for a model that should fail with: " << entry << ": " << problem);
-  } catch (const io::ModelFileError& e) {
+  } catch (const crutchgait::UserError& e) {
     const std::string message = e.what();
     INFO(message);
     CHECK(message.rfind("bad.toml: ", 0) == 0);
@@ -276,7 +276,9 @@ TEST_CASE("error: other inconsistencies") {
   try {
     io::readModelFile("no/such/model.toml");
     FAIL("no error for a missing file");
-  } catch (const io::ModelFileError& e) {
+  } catch (const crutchgait::UserError& e) {
     CHECK(std::string(e.what()) == "no/such/model.toml: file: cannot be opened for reading");
+    CHECK(e.file() == "no/such/model.toml");
+    CHECK(e.key() == "file");
   }
 }

@@ -9,6 +9,7 @@
 
 #include "crutchgait/nlp/ocp_solver.hpp"
 #include "crutchgait/ocp/test_problems.hpp"
+#include "crutchgait/user_error.hpp"
 
 using namespace crutchgait;
 using transcription::Mesh;
@@ -135,17 +136,18 @@ TEST_CASE("options pass through; bad options and unavailable linear solvers are 
 
   nlp::OcpSolveOptions bad;
   bad.solver.ipopt.set("no_such_option", 3);
-  CHECK_THROWS_WITH(nlp::solveOcp(t.problem, {Mesh::uniform(3, 3)}, t.guess, bad),
-                    doctest::Contains("no_such_option"));
+  CHECK_THROWS_WITH_AS(nlp::solveOcp(t.problem, {Mesh::uniform(3, 3)}, t.guess, bad),
+                       doctest::Contains("no_such_option: value 3"), crutchgait::UserError);
   nlp::OcpSolveOptions hsl;
   hsl.solver.ipopt.set("linear_solver", "ma57");
   if (!std::filesystem::exists("/usr/lib/libhsl.so") && !std::filesystem::exists("/usr/local/lib/libhsl.so"))
-    CHECK_THROWS_WITH(nlp::solveOcp(t.problem, {Mesh::uniform(3, 3)}, t.guess, hsl),
-                      doctest::Contains("libhsl.so"));
+    CHECK_THROWS_WITH_AS(nlp::solveOcp(t.problem, {Mesh::uniform(3, 3)}, t.guess, hsl),
+                         doctest::Contains("libhsl.so"), crutchgait::UserError);
   nlp::OcpSolveOptions wsmp;
   wsmp.solver.ipopt.set("linear_solver", "wsmp");
-  CHECK_THROWS_WITH(nlp::solveOcp(t.problem, {Mesh::uniform(3, 3)}, t.guess, wsmp),
-                    doctest::Contains("not available"));
+  CHECK_THROWS_WITH_AS(nlp::solveOcp(t.problem, {Mesh::uniform(3, 3)}, t.guess, wsmp),
+                       doctest::Contains("linear_solver: value 'wsmp': expected mumps"),
+                       crutchgait::UserError);
 }
 
 TEST_CASE("a guess with missing columns warns and names them; unknown parameters are errors") {

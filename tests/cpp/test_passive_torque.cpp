@@ -41,7 +41,7 @@ std::string errorOf(const std::string& text, const std::string& name) {
   std::ofstream(path) << text;
   try {
     loadPassiveLimitSet(path.string());
-  } catch (const ParameterFileError& e) {
+  } catch (const crutchgait::UserError& e) {
     return e.what();
   }
   return "";

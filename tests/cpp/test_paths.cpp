@@ -8,6 +8,7 @@
 #include <string>
 
 #include "crutchgait/io/paths.hpp"
+#include "crutchgait/user_error.hpp"
 
 namespace fs = std::filesystem;
 using crutchgait::io::findModelsDirectory;
@@ -44,10 +45,11 @@ std::string fakeVenv(const fs::path& root, bool with_models) {
 std::string errorOf(const ModelsSearch& search) {
   try {
     (void)findModelsDirectory(search);
-  } catch (const std::runtime_error& e) {
+  } catch (const crutchgait::UserError& e) {
+    CHECK(e.key() == "CRUTCHGAIT_MODELS_DIR");
     return e.what();
   }
-  FAIL("expected std::runtime_error");
+  FAIL("expected crutchgait::UserError");
   return "";
 }
 
@@ -61,7 +63,7 @@ TEST_CASE("the environment variable comes first and a wrong one is an error, not
   CHECK(findModelsDirectory({env, exe, compiled}) == env);
   const std::string wrong = (tmp.path / "nowhere").string();
   const std::string message = errorOf({wrong, exe, compiled});
-  CHECK(message.find("CRUTCHGAIT_MODELS_DIR='" + wrong + "'") != std::string::npos);
+  CHECK(message.find("CRUTCHGAIT_MODELS_DIR: value '" + wrong + "'") != std::string::npos);
   CHECK(message.find("mtg/") != std::string::npos);
 }
 

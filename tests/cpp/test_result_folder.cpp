@@ -376,7 +376,7 @@ TEST_CASE("uniqueResultFolder never reuses a non-empty folder unless asked to") 
   fs::create_directories(base.string() + "-2");
   std::ofstream(fs::path(base.string() + "-2") / "x") << "x";
   CHECK(uniqueResultFolder(base.string(), false) == base.string() + "-3");
-  CHECK_THROWS_AS(uniqueResultFolder("", false), std::invalid_argument);
+  CHECK_THROWS_AS(uniqueResultFolder("", false), crutchgait::UserError);
   fs::remove_all(base);
   fs::remove_all(base.string() + "-2");
 }

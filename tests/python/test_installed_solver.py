@@ -90,5 +90,5 @@ def test_the_environment_variable_wins_and_a_wrong_one_is_reported(venv, tmp_pat
     assert run.returncode == 0, run.stderr
     wrong = tmp_path / "nowhere"
     run = _check(program, config, CRUTCHGAIT_MODELS_DIR=str(wrong))
-    assert run.returncode != 0
-    assert f"CRUTCHGAIT_MODELS_DIR='{wrong}' is not a crutchgait models folder" in run.stderr
+    assert run.returncode == 2 and len(run.stderr.splitlines()) == 1  # a user error: one line, exit code 2
+    assert f"CRUTCHGAIT_MODELS_DIR: value '{wrong}': expected a crutchgait models folder" in run.stderr

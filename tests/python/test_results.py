@@ -152,3 +152,23 @@ def test_config_schema_covers_every_key():
     data = crutchgait.default_config().as_dict()
     assert paths == {f"{s}.{k}" for s, keys in data.items() for k in keys}
     assert all(k["doc"] and k["type"] for k in schema)
+
+
+def test_user_errors_are_one_value_error_with_file_key_value_expected(tmp_path):
+    assert crutchgait.ConfigError is crutchgait.UserError and issubclass(crutchgait.UserError, ValueError)
+    with pytest.raises(crutchgait.UserError) as config_error:
+        crutchgait.parse_config("[gait]\nspeed = 0.0\n", "run.toml")
+    e = config_error.value
+    assert (e.file, e.key, e.value, e.expected) == (
+        "run.toml",
+        "gait.speed",
+        "0.0",
+        "a number in [0.05, 3.0]",
+    )
+    assert str(e) == "run.toml: gait.speed: value 0.0: expected a number in [0.05, 3.0]"
+    with pytest.raises(crutchgait.UserError) as model_error:
+        crutchgait.load_model(tmp_path / "missing.toml")
+    assert (model_error.value.file, model_error.value.key) == (str(tmp_path / "missing.toml"), "file")
+    with pytest.raises(crutchgait.UserError) as subject_error:
+        crutchgait.reference_model("giant", "2d")
+    assert (subject_error.value.key, subject_error.value.value) == ("subject", "'giant'")

@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "crutchgait/user_error.hpp"
+
 namespace crutchgait::biomech {
 
 using multibody::BodySpec;
@@ -481,7 +483,7 @@ Subject referenceSubject(const std::string& name) {
   if (name == "male_185cm_80kg") return Subject{name, 1.85, 80.0, Sex::Male};
   std::string valid;
   for (const std::string& n : referenceSubjectNames()) valid += (valid.empty() ? "'" : ", '") + n + "'";
-  throw std::invalid_argument("unknown reference subject '" + name + "'; valid names: " + valid);
+  throw UserError("", "subject", "'" + name + "'", "a reference subject: " + valid);
 }
 
 Dimension parseDimension(const std::string& text) {
@@ -490,7 +492,7 @@ Dimension parseDimension(const std::string& text) {
   if (t == "2d") return Dimension::D2;
   if (t == "2.5d") return Dimension::D2_5;
   if (t == "3d") return Dimension::D3;
-  throw std::invalid_argument("unknown model dimension '" + text + "'; expected '2d', '2.5d' or '3d'");
+  throw UserError("", "dimension", "'" + text + "'", "'2d', '2.5d' or '3d'");
 }
 
 std::string dimensionName(Dimension dimension) {
@@ -502,7 +504,7 @@ std::string dimensionName(Dimension dimension) {
     case Dimension::D3:
       return "3d";
   }
-  throw std::invalid_argument("dimensionName: invalid Dimension value");
+  throw std::logic_error("dimensionName: invalid Dimension value");
 }
 
 double standingPelvisHeight(const Subject& subject) {

@@ -209,9 +209,8 @@ MtgSet loadMtgSet(const std::string& path, const SubjectScaling& subject) {
       slot = std::move(gen);
     }
     if (generators != 2 || !have_positive || !have_negative) {
-      throw ParameterFileError(path + ": coordinate '" + coordinate + "' has " + std::to_string(generators) +
-                               " generator table(s): expected exactly two, one with torque_sign = 1 and one "
-                               "with torque_sign = -1");
+      throw UserError(path, coordinate, std::to_string(generators) + " generator table(s)",
+                      "exactly two, one with torque_sign = 1 and one with torque_sign = -1");
     }
     set.coordinates[coordinate] = std::move(def);
   }
@@ -233,9 +232,10 @@ std::vector<MtgPair> assembleMtgPairs(const std::vector<std::string>& coordinate
       for (const MtgSet* set : sets_by_priority) {
         if (set) searched += (searched.empty() ? "" : ", ") + set->path;
       }
-      throw ParameterFileError("no MTG parameters for coordinate '" + coordinate + "' (looked for '" +
-                               sideFreeCoordinateName(coordinate) +
-                               "' in: " + (searched.empty() ? "no sets" : searched) + ")");
+      throw UserError::problem(searched, coordinate,
+                               "no MTG parameters for this coordinate (looked for '" +
+                                   sideFreeCoordinateName(coordinate) + "' in " +
+                                   (searched.empty() ? "no sets" : "these sets") + ")");
     }
     MtgPair pair;
     pair.coordinate = coordinate;
@@ -256,8 +256,7 @@ std::vector<MtgPair> assembleMtgPairs(const std::vector<std::string>& coordinate
 void applyWeakness(std::vector<MtgPair>& pairs, const std::map<std::string, double>& factors) {
   for (const auto& [name, factor] : factors) {
     if (!(factor > 0.0) || !std::isfinite(factor)) {
-      throw std::invalid_argument("weakness factor for generator '" + name + "' = " + numberText(factor) +
-                                  ": expected a finite number in (0, inf)");
+      throw UserError("", "weakness." + name, numberText(factor), "a finite number in (0, inf)");
     }
     MtgGenerator* target = nullptr;
     for (auto& pair : pairs) {
@@ -268,7 +267,7 @@ void applyWeakness(std::vector<MtgPair>& pairs, const std::map<std::string, doub
       std::string known;
       for (const auto& pair : pairs)
         known += (known.empty() ? "" : ", ") + pair.positive.name + ", " + pair.negative.name;
-      throw std::invalid_argument("weakness: unknown generator '" + name + "'; known generators: " + known);
+      throw UserError("", "weakness", "'" + name + "'", "a known generator: " + known);
     }
     target->strength_scale = factor;
   }

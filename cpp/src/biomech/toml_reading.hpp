@@ -1,5 +1,5 @@
 // Internal helpers for reading biomechanical parameter files with toml++: every failure becomes a
-// ParameterFileError naming the file, the dotted key, the value found and what was expected.
+// UserError naming the file, the dotted key, the value found and what was expected.
 #pragma once
 
 #include <toml++/toml.h>
@@ -18,9 +18,9 @@ inline toml::table parseTomlFile(const std::string& path) {
     return toml::parse_file(path);
   } catch (const toml::parse_error& e) {
     std::ostringstream msg;
-    msg << path << ": TOML syntax error at line " << e.source().begin.line << ", column "
-        << e.source().begin.column << ": " << e.description();
-    throw ParameterFileError(msg.str());
+    msg << "TOML syntax error at line " << e.source().begin.line << ", column " << e.source().begin.column
+        << ": " << e.description();
+    throw UserError::problem(path, "", msg.str());
   }
 }
 
@@ -53,10 +53,10 @@ class TableReader {
   std::string key(const std::string& k) const { return prefix_.empty() ? k : prefix_ + "." + k; }
 
   [[noreturn]] void fail(const std::string& k, const std::string& found, const std::string& expected) const {
-    throw ParameterFileError(path_ + ": key '" + key(k) + "' = " + found + ": expected " + expected);
+    throw UserError(path_, key(k), found, expected);
   }
   [[noreturn]] void missing(const std::string& k, const std::string& expected) const {
-    throw ParameterFileError(path_ + ": missing key '" + key(k) + "' (expected " + expected + ")");
+    throw UserError::problem(path_, key(k), "missing (expected " + expected + ")");
   }
 
   bool has(const std::string& k) const { return table_.contains(k); }

@@ -106,9 +106,9 @@ int main(int argc, char** argv) {
       }
     }
     return solve(config, out, overwrite);
-  } catch (const crutchgait::run::ConfigError& e) {
+  } catch (const crutchgait::UserError& e) {
     return userError(e.what());
-  } catch (const std::invalid_argument& e) {
+  } catch (const std::invalid_argument& e) {  // configurations the gait layer cannot build
     return userError(e.what());
   } catch (const std::exception& e) {
     std::cerr << "crutchgait-solve: error: " << e.what() << "\n";

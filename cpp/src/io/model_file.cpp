@@ -80,7 +80,7 @@ class Entry {
   void rename(std::string name) { name_ = std::move(name); }
 
   [[noreturn]] void fail(const std::string& problem, const toml::node* at = nullptr) const {
-    throw ModelFileError(file_ + ": " + name_ + ": " + problem + lineOf(at ? *at : table_));
+    throw UserError::problem(file_, name_, problem + lineOf(at ? *at : table_));
   }
 
   /// Reject keys other than `allowed`, suggesting the closest one.
@@ -270,17 +270,18 @@ void checkBodyReferences(const std::string& file, const ModelSpec& spec,
     std::vector<std::string> parents = names;
     parents.push_back("ground");
     if (j.parent != "ground" && !known(j.parent))
-      throw ModelFileError(file + ": " + entry + ": unknown parent body " + quoted(j.parent) +
-                           suggestion(j.parent, parents) + line(entry));
+      throw UserError::problem(
+          file, entry,
+          "unknown parent body " + quoted(j.parent) + suggestion(j.parent, parents) + line(entry));
     if (!known(j.child))
-      throw ModelFileError(file + ": " + entry + ": unknown child body " + quoted(j.child) +
-                           suggestion(j.child, names) + line(entry));
+      throw UserError::problem(
+          file, entry, "unknown child body " + quoted(j.child) + suggestion(j.child, names) + line(entry));
   }
   for (const PointSpec& p : spec.points) {
     const std::string entry = "point " + quoted(p.name);
     if (!known(p.body))
-      throw ModelFileError(file + ": " + entry + ": unknown body " + quoted(p.body) +
-                           suggestion(p.body, names) + line(entry));
+      throw UserError::problem(file, entry,
+                               "unknown body " + quoted(p.body) + suggestion(p.body, names) + line(entry));
   }
 }
 
@@ -381,8 +382,9 @@ ModelSpec parseModelToml(const std::string& text, const std::string& source_name
     root = toml::parse(text, source_name);
   } catch (const toml::parse_error& e) {
     const auto& at = e.source().begin;
-    throw ModelFileError(source_name + ": TOML syntax (line " + std::to_string(at.line) + ", column " +
-                         std::to_string(at.column) + "): " + std::string(e.description()));
+    throw UserError::problem(source_name, "",
+                             "TOML syntax (line " + std::to_string(at.line) + ", column " +
+                                 std::to_string(at.column) + "): " + std::string(e.description()));
   }
   Entry top(source_name, "top level", root);
   top.checkKeys(kTopKeys);
@@ -409,7 +411,7 @@ ModelSpec parseModelToml(const std::string& text, const std::string& source_name
     spec.bodies.push_back(readBody(source_name, i, *bodies[i]));
     const std::string entry = "body " + quoted(spec.bodies.back().name);
     if (lines.count(entry))  // before the reference checks, which would otherwise report a symptom
-      throw ModelFileError(source_name + ": " + entry + ": duplicate body name" + lineOf(*bodies[i]));
+      throw UserError::problem(source_name, entry, "duplicate body name" + lineOf(*bodies[i]));
     recordLine(lines, entry, *bodies[i]);
   }
   const std::vector<const toml::table*> joints = top.tables("joints");
@@ -428,14 +430,14 @@ ModelSpec parseModelToml(const std::string& text, const std::string& source_name
     const multibody::Model validated(spec);
   } catch (const multibody::ModelError& e) {
     const std::string message = e.what();
-    throw ModelFileError(source_name + ": " + message + lineForMessage(lines, message));
+    throw UserError::problem(source_name, "", message + lineForMessage(lines, message));
   }
   return spec;
 }
 
 ModelSpec readModelFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw ModelFileError(path + ": file: cannot be opened for reading");
+  if (!in) throw UserError::problem(path, "file", "cannot be opened for reading");
   std::ostringstream text;
   text << in.rdbuf();
   return parseModelToml(text.str(), path);
@@ -489,9 +491,9 @@ std::string modelToToml(const ModelSpec& spec) {
 
 void writeModelFile(const ModelSpec& spec, const std::string& path) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw ModelFileError(path + ": file: cannot be opened for writing");
+  if (!out) throw UserError::problem(path, "file", "cannot be opened for writing");
   out << modelToToml(spec);
-  if (!out) throw ModelFileError(path + ": file: writing failed");
+  if (!out) throw UserError::problem(path, "file", "writing failed");
 }
 
 }  // namespace crutchgait::io

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "crutchgait/user_error.hpp"
+
 namespace crutchgait::io {
 
 namespace fs = std::filesystem;
@@ -49,9 +51,8 @@ std::vector<std::string> installedModelsCandidates(const std::string& executable
 std::string findModelsDirectory(const ModelsSearch& search) {
   if (!search.environment.empty()) {
     if (isModelsFolder(search.environment)) return search.environment;
-    throw std::runtime_error("CRUTCHGAIT_MODELS_DIR='" + search.environment +
-                             "' is not a crutchgait models folder (expected a directory holding mtg/); fix "
-                             "or unset it");
+    throw UserError("", "CRUTCHGAIT_MODELS_DIR", "'" + search.environment + "'",
+                    "a crutchgait models folder (a directory holding mtg/), or the variable unset");
   }
   std::string searched;
   const std::vector<std::string> installed = installedModelsCandidates(search.executable);
@@ -65,11 +66,13 @@ std::string findModelsDirectory(const ModelsSearch& search) {
                              .string();
   if (isModelsFolder(search.compiled)) return search.compiled;
   searched += "\n  " + search.compiled + " (the source tree at build time)";
-  throw std::runtime_error(
-      "the crutchgait models folder (model files, MTG sets) was not found; set CRUTCHGAIT_MODELS_DIR to it "
-      "(the models/ folder of the source tree, or crutchgait/models of the installed Python package). "
+  throw UserError::problem(
+      "", "CRUTCHGAIT_MODELS_DIR",
+      "unset, and the crutchgait models folder (model files, MTG sets) was not found; set "
+      "CRUTCHGAIT_MODELS_DIR "
+      "to the models/ folder of the source tree, or crutchgait/models of the installed Python package. "
       "Searched:" +
-      searched);
+          searched);
 }
 
 std::string modelsDirectory() {

@@ -29,11 +29,15 @@ std::vector<std::string> split(const std::string& line, char separator) {
   return out;
 }
 
+std::string lineKey(int line_number) {
+  return "line " + std::to_string(line_number);
+}
+
 }  // namespace
 
 StorageTable readStorageFile(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw StorageFileError(path + ": cannot read the file (missing or not readable)");
+  if (!in) throw UserError::problem(path, "", "cannot read the file (missing or not readable)");
   const bool csv = path.size() > 4 && path.substr(path.size() - 4) == ".csv";
   StorageTable table;
   std::string line;
@@ -48,14 +52,13 @@ StorageTable readStorageFile(const std::string& path) {
         break;
       }
     }
-    if (!ended) throw StorageFileError(path + ": no 'endheader' line (not an OpenSim .sto/.mot file)");
+    if (!ended) throw UserError::problem(path, "", "no 'endheader' line (not an OpenSim .sto/.mot file)");
   }
   const char separator = csv ? ',' : '\t';
-  if (!std::getline(in, line)) throw StorageFileError(path + ": no column names after the header");
+  if (!std::getline(in, line)) throw UserError::problem(path, "", "no column names after the header");
   ++line_number;
   table.names = split(line, line.find(separator) == std::string::npos ? ' ' : separator);
-  if (table.names.empty())
-    throw StorageFileError(path + ": line " + std::to_string(line_number) + ": no column names");
+  if (table.names.empty()) throw UserError::problem(path, lineKey(line_number), "no column names");
   std::vector<std::vector<double>> rows;
   while (std::getline(in, line)) {
     ++line_number;
@@ -63,27 +66,25 @@ StorageTable readStorageFile(const std::string& path) {
     const std::vector<std::string> items =
         split(line, line.find(separator) == std::string::npos ? ' ' : separator);
     if (items.size() != table.names.size())
-      throw StorageFileError(path + ": line " + std::to_string(line_number) + ": " +
-                             std::to_string(items.size()) + " values, expected " +
-                             std::to_string(table.names.size()) + " (one per column)");
+      throw UserError(path, lineKey(line_number), std::to_string(items.size()) + " values",
+                      std::to_string(table.names.size()) + " (one per column)");
     std::vector<double> row;
     for (const std::string& item : items) {
       try {
         row.push_back(std::stod(item));
       } catch (const std::exception&) {
-        throw StorageFileError(path + ": line " + std::to_string(line_number) + ": '" + item +
-                               "' is not a number");
+        throw UserError(path, lineKey(line_number), "'" + item + "'", "a number");
       }
     }
     rows.push_back(row);
   }
-  if (rows.empty()) throw StorageFileError(path + ": no data rows");
+  if (rows.empty()) throw UserError::problem(path, "", "no data rows");
   table.values.resize(static_cast<int>(rows.size()), static_cast<int>(table.names.size()));
   for (size_t r = 0; r < rows.size(); ++r)
     for (size_t c = 0; c < rows[r].size(); ++c) table.values(r, c) = rows[r][c];
   for (int r = 1; r < table.values.rows(); ++r)
     if (!(table.values(r, 0) > table.values(r - 1, 0)))
-      throw StorageFileError(path + ": time is not strictly increasing at data row " + std::to_string(r + 1));
+      throw UserError::problem(path, "data row " + std::to_string(r + 1), "time is not strictly increasing");
   return table;
 }
 

@@ -15,6 +15,8 @@
 #include <iomanip>
 #include <stdexcept>
 
+#include "crutchgait/user_error.hpp"
+
 namespace crutchgait::nlp {
 namespace {
 
@@ -329,31 +331,37 @@ std::string statusName(SolveStatus status) {
   return "error";
 }
 
+namespace {
+
+/// An option Ipopt refused: the key is the option's name.
+UserError rejectedOption(const std::string& name, const std::string& value) {
+  return UserError("", name, value, "an Ipopt option of that name with a value of its type and range");
+}
+
+}  // namespace
+
 void checkLinearSolverAvailable(const std::string& linear_solver) {
   const std::string name = lower(linear_solver);
   if (name == "mumps") return;
   if (name == "ma27" || name == "ma57" || name == "ma77" || name == "ma86" || name == "ma97") {
     const std::string error = loadError("libhsl.so");
     if (!error.empty())
-      throw std::invalid_argument(
-          "linear solver '" + linear_solver +
-          "' requested but not available: this Ipopt loads the HSL solvers at run time "
-          "from libhsl.so, which could not be loaded (" +
-          error + "); install HSL as libhsl.so on the library path or use 'mumps'");
+      throw UserError("", "linear_solver", "'" + linear_solver + "'",
+                      "'mumps', or HSL installed as libhsl.so on the library path (this Ipopt loads the "
+                      "HSL solvers at run time, and libhsl.so could not be loaded: " +
+                          error + ")");
     return;
   }
   if (name == "pardiso") {
     const std::string error = loadError("libpardiso.so");
     if (!error.empty())
-      throw std::invalid_argument(
-          "linear solver 'pardiso' requested but libpardiso.so could not be loaded (" + error +
-          "); use 'mumps'");
+      throw UserError("", "linear_solver", "'pardiso'",
+                      "'mumps' (libpardiso.so could not be loaded: " + error + ")");
     return;
   }
-  throw std::invalid_argument(
-      "linear solver '" + linear_solver +
-      "' is not available in this Ipopt build (expected mumps, or ma27/ma57/ma77/ma86/ma97 "
-      "with libhsl.so, or pardiso with libpardiso.so)");
+  throw UserError("", "linear_solver", "'" + linear_solver + "'",
+                  "mumps, or ma27/ma57/ma77/ma86/ma97 with libhsl.so, or pardiso with libpardiso.so (the "
+                  "solvers this Ipopt build can use)");
 }
 
 /// A multithreaded BLAS under MUMPS changes the rounding of every factorization with the thread count, so
@@ -384,19 +392,14 @@ NlpSolution solveNlp(transcription::SparseNlp& nlp, const SolverOptions& options
       nlp.variableScaling().size() > 0 || nlp.constraintScaling().size() > 0 || nlp.objectiveScaling() != 1.0;
   if (scaled) list->SetStringValue("nlp_scaling_method", "user-scaling");
   for (const auto& [name, value] : strings)
-    if (!list->SetStringValue(name, value))
-      throw std::invalid_argument("Ipopt rejected option " + name + " = '" + value +
-                                  "' (unknown option, wrong type or invalid value)");
+    if (!list->SetStringValue(name, value)) throw rejectedOption(name, "'" + value + "'");
   for (const auto& [name, value] : options.ipopt.integers())
-    if (!list->SetIntegerValue(name, value))
-      throw std::invalid_argument("Ipopt rejected option " + name + " = " + std::to_string(value) +
-                                  " (unknown option, wrong type or invalid value)");
+    if (!list->SetIntegerValue(name, value)) throw rejectedOption(name, std::to_string(value));
   for (const auto& [name, value] : options.ipopt.numbers())
-    if (!list->SetNumericValue(name, value))
-      throw std::invalid_argument("Ipopt rejected option " + name + " = " + std::to_string(value) +
-                                  " (unknown option, wrong type or invalid value)");
+    if (!list->SetNumericValue(name, value)) throw rejectedOption(name, std::to_string(value));
   if (app->Initialize() != Ipopt::Solve_Succeeded)
-    throw std::invalid_argument("Ipopt failed to initialize (invalid options or options file)");
+    throw UserError::problem("", "ipopt options",
+                             "Ipopt failed to initialize (invalid options or options file)");
 
   NlpSolution out;
   list->GetStringValue("linear_solver", out.linear_solver, "");

@@ -56,7 +56,7 @@ std::vector<std::string> availableLinearSolvers() {
     try {
       nlp::checkLinearSolverAvailable(name);
       out.push_back(name);
-    } catch (const std::invalid_argument&) {
+    } catch (const UserError&) {
     }
   }
   return out;
@@ -65,7 +65,6 @@ std::vector<std::string> availableLinearSolvers() {
 }  // namespace
 
 void bindIo(py::module_& m) {
-  py::register_exception<run::ConfigError>(m, "ConfigError", PyExc_ValueError);
   m.def(
       "parse_config",
       [](const std::string& text, const std::string& source) {

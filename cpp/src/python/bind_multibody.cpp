@@ -317,7 +317,6 @@ std::shared_ptr<PyModel> buildModel(double height, double mass, const std::strin
 
 void bindMultibody(py::module_& m) {
   py::register_exception<ModelError>(m, "ModelError", PyExc_ValueError);
-  py::register_exception<io::ModelFileError>(m, "ModelFileError", PyExc_ValueError);
   py::register_exception<io::ExportError>(m, "ExportError", PyExc_ValueError);
 
   py::class_<PyModel, std::shared_ptr<PyModel>>(m, "Model",

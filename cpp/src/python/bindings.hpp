@@ -4,6 +4,7 @@
 #include <pybind11/pybind11.h>
 
 namespace crutchgait::python {
+void bindUserError(pybind11::module_& m);
 void bindMultibody(pybind11::module_& m);
 void bindOcp(pybind11::module_& m);
 void bindGait(pybind11::module_& m);

@@ -4,6 +4,7 @@
 PYBIND11_MODULE(_core, m) {
   m.doc() = "crutchgait C++ engine";
   m.attr("__version__") = CRUTCHGAIT_VERSION;
+  crutchgait::python::bindUserError(m);
   crutchgait::python::bindMultibody(m);
   crutchgait::python::bindOcp(m);
   crutchgait::python::bindGait(m);

@@ -18,11 +18,6 @@ namespace crutchgait::run {
 using gait::GaitConfig;
 using io::closestName;
 
-ConfigError::ConfigError(std::string file, std::string key, const std::string& problem)
-    : std::runtime_error(file + ": " + (key.empty() ? "" : key + ": ") + problem),
-      file_(std::move(file)),
-      key_(std::move(key)) {}
-
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -52,7 +47,6 @@ std::string describe(const toml::node& node) {
   if (node.is_table()) return "a table";
   if (node.is_array()) return "an array";
   std::ostringstream s;
-  if (node.is_string()) s << "the string ";
   node.visit([&s](const auto& value) { s << value; });
   return s.str();
 }
@@ -69,7 +63,7 @@ struct Field {
 
 [[noreturn]] void wrongType(const std::string& file, const std::string& path, const std::string& wanted,
                             const toml::node& node) {
-  throw ConfigError(file, path, "expected " + wanted + ", got " + describe(node));
+  throw UserError(file, path, describe(node), wanted);
 }
 
 std::string rangeText(double lo, double hi, bool lo_open) {
@@ -88,7 +82,7 @@ Field numberField(std::string path, Access ref, double lo, double hi, bool lo_op
             if (!node.is_number()) wrongType(file, path, "a number", node);
             const double v = node.value<double>().value();
             if (!std::isfinite(v) || v < lo || v > hi || (lo_open && v == lo))
-              throw ConfigError(file, path, "value " + number(v) + " out of range: expected " + expected);
+              throw UserError(file, path, number(v), expected);
             ref(c) = v;
           },
           [=](const GaitConfig& c) { return number(ref(c)); }};
@@ -104,9 +98,7 @@ Field integerField(std::string path, Access ref, int lo, int hi, std::string doc
           [=](const toml::node& node, GaitConfig& c, const std::string& file) {
             if (!node.is_integer()) wrongType(file, path, "an integer", node);
             const int64_t v = node.value<int64_t>().value();
-            if (v < lo || v > hi)
-              throw ConfigError(file, path,
-                                "value " + std::to_string(v) + " out of range: expected " + expected);
+            if (v < lo || v > hi) throw UserError(file, path, std::to_string(v), expected);
             ref(c) = static_cast<int>(v);
           },
           [=](const GaitConfig& c) { return std::to_string(ref(c)); }};
@@ -136,7 +128,7 @@ Field stringField(std::string path, Access ref, std::vector<std::string> choices
             if (!node.is_string()) wrongType(file, path, expected, node);
             const std::string v = node.value<std::string>().value();
             if (!choices.empty() && std::find(choices.begin(), choices.end(), v) == choices.end())
-              throw ConfigError(file, path, "unknown value '" + v + "': expected " + expected);
+              throw UserError(file, path, "'" + v + "'", expected);
             ref(c) = v;
           },
           [=](const GaitConfig& c) { return quoted(ref(c)); }};
@@ -155,8 +147,7 @@ Field weaknessField() {
               const std::string at = path + "." + std::string(key.str());
               if (!value.is_number()) wrongType(file, at, "a number > 0", value);
               const double f = value.value<double>().value();
-              if (!(f > 0.0) || !std::isfinite(f))
-                throw ConfigError(file, at, "value " + number(f) + " out of range: expected a number > 0");
+              if (!(f > 0.0) || !std::isfinite(f)) throw UserError(file, at, number(f), "a number > 0");
               c.actuation.weakness[std::string(key.str())] = f;
             }
           },
@@ -409,7 +400,7 @@ std::vector<std::string> keysUnder(const std::string& prefix) {
   std::string message = "unknown key";
   if (const auto best = closestName(key, valid)) message += " (did you mean '" + prefix + *best + "'?)";
   message += "; valid keys here: " + joined(valid);
-  throw ConfigError(file, prefix + key, message);
+  throw UserError::problem(file, prefix + key, message);
 }
 
 void readTable(const toml::table& table, const std::string& prefix, GaitConfig& config,
@@ -430,7 +421,7 @@ void readTable(const toml::table& table, const std::string& prefix, GaitConfig& 
 }
 
 void check(bool ok, const std::string& file, const std::string& key, const std::string& problem) {
-  if (!ok) throw ConfigError(file, key, problem);
+  if (!ok) throw UserError::problem(file, key, problem);
 }
 
 /// Body height [m] of the configured subject, or 0 when a model file decides.
@@ -504,9 +495,9 @@ gait::GaitConfig parseConfigToml(const std::string& text, const std::string& sou
     table = toml::parse(text, source);
   } catch (const toml::parse_error& e) {
     const auto& at = e.source().begin;
-    throw ConfigError(source, "",
-                      "TOML syntax error at line " + std::to_string(at.line) + ", column " +
-                          std::to_string(at.column) + ": " + std::string(e.description()));
+    throw UserError::problem(source, "",
+                             "TOML syntax error at line " + std::to_string(at.line) + ", column " +
+                                 std::to_string(at.column) + ": " + std::string(e.description()));
   }
   GaitConfig config;
   readTable(table, "", config, source);
@@ -516,7 +507,7 @@ gait::GaitConfig parseConfigToml(const std::string& text, const std::string& sou
 
 gait::GaitConfig readConfigFile(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw ConfigError(path, "", "cannot read the configuration file (missing or not readable)");
+  if (!in) throw UserError::problem(path, "", "cannot read the configuration file (missing or not readable)");
   std::stringstream buffer;
   buffer << in.rdbuf();
   return parseConfigToml(buffer.str(), path);

@@ -522,7 +522,7 @@ std::vector<Table> resultTables(const GaitResult& r, const multibody::Model& mod
 std::string uniqueResultFolder(const std::string& requested, bool overwrite) {
   std::string base = requested;
   while (base.size() > 1 && (base.back() == '/' || base.back() == '\\')) base.pop_back();
-  if (base.empty()) throw std::invalid_argument("uniqueResultFolder: the requested folder name is empty");
+  if (base.empty()) throw UserError("", "output folder", "''", "a folder name");
   if (overwrite || isEmptyOrMissing(base)) return base;
   for (int k = 2;; ++k) {
     const std::string candidate = base + "-" + std::to_string(k);

@@ -31,7 +31,7 @@ struct HumanModelOptions {
   bool free_wrists = false;  ///< 3D only: wrist_flex_r/l and wrist_dev_r/l instead of welded wrists
 };
 
-/// "female_160cm_60kg" or "male_185cm_80kg"; throws std::invalid_argument naming the valid names.
+/// "female_160cm_60kg" or "male_185cm_80kg"; throws crutchgait::UserError naming the valid names.
 Subject referenceSubject(const std::string& name);
 std::vector<std::string> referenceSubjectNames();
 
@@ -40,7 +40,7 @@ multibody::ModelSpec buildHumanModelSpec(const Subject& subject, Dimension dimen
 multibody::ModelSpec buildHumanModelSpec(const Subject& subject, Dimension dimension,
                                          const CrutchOptions& crutch, const HumanModelOptions& options);
 
-/// "2d", "2.5d", "3d" (case-insensitive); throws std::invalid_argument otherwise.
+/// "2d", "2.5d", "3d" (case-insensitive); throws crutchgait::UserError otherwise.
 Dimension parseDimension(const std::string& text);
 std::string dimensionName(Dimension dimension);
 

@@ -251,18 +251,18 @@ struct MtgSet {
 };
 
 /// Loads an MTG set file (models/mtg/*.toml; forms "anderson2007" and "millard") and scales it to the
-/// subject. Throws ParameterFileError naming file, key, value and expectation.
+/// subject. Throws crutchgait::UserError naming file, key, value and expectation.
 MtgSet loadMtgSet(const std::string& path, const SubjectScaling& subject);
 
 /// Builds one pair per model coordinate, taking each from the first set (in priority order) that has it.
-/// Throws ParameterFileError listing the sets searched when a coordinate is in none of them.
+/// Throws crutchgait::UserError listing the sets searched when a coordinate is in none of them.
 std::vector<MtgPair> assembleMtgPairs(const std::vector<std::string>& coordinates,
                                       const std::vector<const MtgSet*>& sets_by_priority,
                                       const PassiveLimitSet* limits,
                                       PassiveSource source = PassiveSource::Auto);
 
 /// Patient weakness: multiplies tau_max of named generators ("knee_angle_l:extension") by factors in
-/// (0, ∞). Throws std::invalid_argument for unknown names (listing the known ones) or bad factors.
+/// (0, ∞). Throws crutchgait::UserError for unknown names (listing the known ones) or bad factors.
 void applyWeakness(std::vector<MtgPair>& pairs, const std::map<std::string, double>& factors);
 
 /// Reads a `[tau_max_scale]` table of generator name → factor from a TOML file.

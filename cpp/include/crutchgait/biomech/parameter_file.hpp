@@ -1,16 +1,12 @@
-// The error raised for bad biomechanical parameter files (MTG sets, passive limits, weakness tables).
+// Helpers shared by the biomechanical parameter files (MTG sets, passive limits, weakness tables), whose
+// mistakes are crutchgait::UserError naming the file, the dotted key, the value found and what was expected.
 #pragma once
 
-#include <stdexcept>
 #include <string>
 
-namespace crutchgait::biomech {
+#include "crutchgait/user_error.hpp"
 
-/// Thrown with a message naming the file, the key (dotted path), the offending value and what was expected.
-class ParameterFileError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+namespace crutchgait::biomech {
 
 /// "knee_angle_r" → "knee_angle", "lumbar_extension" → "lumbar_extension": parameter files are side-free.
 std::string sideFreeCoordinateName(const std::string& coordinate);

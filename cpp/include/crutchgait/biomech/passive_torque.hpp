@@ -52,7 +52,8 @@ struct PassiveLimitSet {
   const PassiveLimitParameters* find(const std::string& coordinate) const;
 };
 
-/// Loads e.g. models/mtg/passive_limits_predsim.toml; throws ParameterFileError naming file, key and value.
+/// Loads e.g. models/mtg/passive_limits_predsim.toml; throws crutchgait::UserError naming file, key and
+/// value.
 PassiveLimitSet loadPassiveLimitSet(const std::string& path);
 
 }  // namespace crutchgait::biomech

@@ -22,7 +22,7 @@ std::vector<std::string> installedModelsCandidates(const std::string& executable
 ///   1. `environment` if set: it must be a models folder (a wrong setting is an error, never skipped);
 ///   2. installedModelsCandidates(executable), the first that is a models folder;
 ///   3. `compiled`, if it is a models folder.
-/// Throws std::runtime_error naming every place searched when none is.
+/// Throws crutchgait::UserError (key CRUTCHGAIT_MODELS_DIR) naming every place searched when none is.
 std::string findModelsDirectory(const ModelsSearch& search);
 
 /// findModelsDirectory with $CRUTCHGAIT_MODELS_DIR (the Python package sets it to its installed copy),

@@ -3,16 +3,12 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
-namespace crutchgait::io {
+#include "crutchgait/user_error.hpp"
 
-class StorageFileError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+namespace crutchgait::io {
 
 struct StorageTable {
   std::vector<std::string> names;             ///< column names; the first is the time column
@@ -22,7 +18,7 @@ struct StorageTable {
   Eigen::VectorXd time() const { return values.col(0); }
 };
 
-/// Reads .sto/.mot (OpenSim) or .csv; errors name the file, the line and the problem.
+/// Reads .sto/.mot (OpenSim) or .csv; a UserError names the file, the line and the problem.
 StorageTable readStorageFile(const std::string& path);
 
 }  // namespace crutchgait::io

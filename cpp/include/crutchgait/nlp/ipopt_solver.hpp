@@ -113,10 +113,11 @@ struct NlpSolution {
   std::string hessian_approximation;
 };
 
-/// Throws std::invalid_argument when Ipopt cannot use `linear_solver` here (HSL solvers need libhsl.so,
-/// Pardiso libpardiso.so; others are not compiled into this Ipopt).
+/// Throws crutchgait::UserError (key "linear_solver") when Ipopt cannot use `linear_solver` here (HSL solvers
+/// need libhsl.so, Pardiso libpardiso.so; others are not compiled into this Ipopt).
 void checkLinearSolverAvailable(const std::string& linear_solver);
 
+/// Throws crutchgait::UserError (key = the option's name) when Ipopt rejects an option or its value.
 NlpSolution solveNlp(transcription::SparseNlp& nlp, const SolverOptions& options = {});
 
 /// The version of the Ipopt library this build uses (e.g. "3.11.9").

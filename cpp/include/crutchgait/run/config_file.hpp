@@ -1,30 +1,19 @@
 // The TOML problem file: one validator, used by the C++ program and by Python alike. Every mistake is
-// reported before any solving, naming the file, the key path and what was expected.
+// reported before any solving as a crutchgait::UserError naming the file, the key path, the value and what
+// was expected.
 #pragma once
 
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "crutchgait/gait/config.hpp"
+#include "crutchgait/user_error.hpp"
 
 namespace crutchgait::run {
 
-/// A configuration mistake. what() reads "<file>: <key>: <problem>".
-class ConfigError : public std::runtime_error {
- public:
-  ConfigError(std::string file, std::string key, const std::string& problem);
-  const std::string& file() const { return file_; }
-  const std::string& key() const { return key_; }
-
- private:
-  std::string file_;
-  std::string key_;
-};
-
 /// Parse and validate TOML text; `source` names it in errors (a file path, or e.g. "<python>").
 gait::GaitConfig parseConfigToml(const std::string& text, const std::string& source);
-/// Read and validate a file; a missing or unreadable file is a ConfigError too.
+/// Read and validate a file; a missing or unreadable file is a UserError too.
 gait::GaitConfig readConfigFile(const std::string& path);
 /// Validate a configuration built in code (the checks of parseConfigToml after reading).
 void validateConfig(const gait::GaitConfig& config, const std::string& source);

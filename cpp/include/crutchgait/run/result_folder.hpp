@@ -21,7 +21,8 @@ void writeResultFolder(const gait::GaitResult& result, const std::string& dir);
 
 /// The folder to write a run into, never overwriting a previous run silently: `requested` itself when it
 /// does not exist, is an empty directory, or `overwrite` is true; otherwise the first of `<requested>-2`,
-/// `<requested>-3`, ... that does not exist or is an empty directory. Trailing slashes are ignored.
+/// `<requested>-3`, ... that does not exist or is an empty directory. Trailing slashes are ignored; an empty
+/// name is a UserError.
 std::string uniqueResultFolder(const std::string& requested, bool overwrite);
 
 /// result.json as text (pretty-printed), as writeResultFolder writes it; `files` lists the folder's files.

@@ -1,0 +1,39 @@
+// The one error type for user mistakes: its fields and the text of both constructors.
+#include <doctest/doctest.h>
+
+#include <stdexcept>
+#include <string>
+
+#include "crutchgait/user_error.hpp"
+
+using crutchgait::UserError;
+
+TEST_CASE("a mistaken value names the file, the key, the value and what was expected") {
+  const UserError e("run.toml", "gait.speed", "0.0", "a number in [0.05, 3.0]");
+  CHECK(e.file() == "run.toml");
+  CHECK(e.key() == "gait.speed");
+  CHECK(e.value() == "0.0");
+  CHECK(e.expected() == "a number in [0.05, 3.0]");
+  CHECK(std::string(e.what()) == "run.toml: gait.speed: value 0.0: expected a number in [0.05, 3.0]");
+}
+
+TEST_CASE("empty parts are left out of the text") {
+  CHECK(std::string(UserError("", "linear_solver", "'wsmp'", "mumps").what()) ==
+        "linear_solver: value 'wsmp': expected mumps");
+  CHECK(std::string(UserError("m.toml", "", "", "a table").what()) == "m.toml: expected a table");
+}
+
+TEST_CASE("a problem that is not about one value keeps the problem as its text and its expectation") {
+  const UserError e =
+      UserError::problem("run.toml", "gait.strid", "unknown key (did you mean 'gait.stride'?)");
+  CHECK(e.file() == "run.toml");
+  CHECK(e.key() == "gait.strid");
+  CHECK(e.value().empty());
+  CHECK(e.expected() == "unknown key (did you mean 'gait.stride'?)");
+  CHECK(std::string(e.what()) == "run.toml: gait.strid: unknown key (did you mean 'gait.stride'?)");
+  CHECK(std::string(UserError::problem("", "", "no configuration given").what()) == "no configuration given");
+}
+
+TEST_CASE("it is caught as a std::runtime_error by code that knows no more") {
+  CHECK_THROWS_AS(throw UserError("f", "k", "v", "e"), std::runtime_error);
+}
