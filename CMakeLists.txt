@@ -1,7 +1,8 @@
 cmake_minimum_required(VERSION 3.20)
 project(crutchgait VERSION 0.1.0 LANGUAGES CXX)
 
-# One build: the C++ library, the CLI, the C++ tests and (when built by pip) the Python module.
+# One build: the C++ library, the CLI, the C++ tests with their fixtures and (when built by pip) the Python
+# module.
 option(CRUTCHGAIT_BUILD_TESTS "Build the C++ tests and register them with ctest" ON)
 option(CRUTCHGAIT_BUILD_PYTHON "Build the pybind11 module" ON)
 option(CRUTCHGAIT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
@@ -84,6 +85,21 @@ if(SKBUILD)
 endif()
 
 if(CRUTCHGAIT_BUILD_TESTS)
+  # Test fixtures (random models, analytic optimal control problems, a synthetic result): built for the tests
+  # and the benchmarks that use them, never part of crutchgait_core or of the installed package.
+  file(GLOB CRUTCHGAIT_TEST_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/support/src/*.cpp)
+  add_library(crutchgait_test_support STATIC ${CRUTCHGAIT_TEST_SUPPORT_SOURCES})
+  target_include_directories(crutchgait_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tests/support/include)
+  target_link_libraries(crutchgait_test_support PUBLIC crutchgait_core)
+  if(CRUTCHGAIT_BUILD_PYTHON)
+    # The same fixtures for the Python tests: the module crutchgait_test_support in <build>/test_support
+    # (found by tests/support/find_test_support.py), not installed.
+    pybind11_add_module(crutchgait_test_support_python ${CMAKE_CURRENT_SOURCE_DIR}/tests/support/python/module.cpp)
+    set_target_properties(crutchgait_test_support_python PROPERTIES OUTPUT_NAME crutchgait_test_support
+                          LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test_support)
+    target_link_libraries(crutchgait_test_support_python PRIVATE crutchgait_test_support)
+  endif()
+
   enable_testing()
   find_path(DOCTEST_INCLUDE_DIR doctest/doctest.h REQUIRED)
   file(GLOB CRUTCHGAIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/cpp/test_*.cpp)
@@ -91,19 +107,29 @@ if(CRUTCHGAIT_BUILD_TESTS)
     get_filename_component(test_name ${test_source} NAME_WE)
     add_executable(${test_name} ${test_source} ${CMAKE_CURRENT_SOURCE_DIR}/tests/cpp/doctest_main.cpp)
     target_include_directories(${test_name} PRIVATE ${DOCTEST_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/tests/cpp)
-    target_link_libraries(${test_name} PRIVATE crutchgait_core)
+    target_link_libraries(${test_name} PRIVATE crutchgait_test_support)
     add_test(NAME ${test_name} COMMAND ${test_name})
   endforeach()
 endif()
 
-# C++ benchmark programs (run by the benchmark scripts, not by ctest).
+# C++ benchmark programs (run by the benchmark scripts, not by ctest). Those that use the test fixtures
+# (crutchgait/testing/...) are built only with the tests, which build the fixtures.
 option(CRUTCHGAIT_BUILD_BENCHMARKS "Build the C++ benchmark programs in benchmarks/" ON)
 if(CRUTCHGAIT_BUILD_BENCHMARKS)
   file(GLOB CRUTCHGAIT_BENCHMARKS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/bench_*.cpp)
   foreach(bench_source ${CRUTCHGAIT_BENCHMARKS})
     get_filename_component(bench_name ${bench_source} NAME_WE)
+    file(STRINGS ${bench_source} _uses_fixtures REGEX "#include \"crutchgait/testing/")
+    if(_uses_fixtures AND NOT TARGET crutchgait_test_support)
+      message(STATUS "${bench_name} uses the test fixtures: built with CRUTCHGAIT_BUILD_TESTS=ON only")
+      continue()
+    endif()
     add_executable(${bench_name} ${bench_source})
-    target_link_libraries(${bench_name} PRIVATE crutchgait_core)
+    if(_uses_fixtures)
+      target_link_libraries(${bench_name} PRIVATE crutchgait_test_support)
+    else()
+      target_link_libraries(${bench_name} PRIVATE crutchgait_core)
+    endif()
   endforeach()
   # The NLP exporter for benchmarks/bench_casadi_gait.py (CppAD's JSON writer is in cppad_lib too).
   add_executable(crutchgait-nlp-export ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/nlp_export.cpp)

@@ -12,7 +12,7 @@
 #include "crutchgait/biomech/human_model.hpp"
 #include "crutchgait/multibody.hpp"
 #include "crutchgait/multibody/inverse_dynamics_jacobian.hpp"
-#include "crutchgait/multibody/random_model.hpp"
+#include "crutchgait/testing/random_model.hpp"
 
 using namespace crutchgait;
 using multibody::Model;
@@ -114,6 +114,6 @@ int main(int argc, char** argv) {
     const Model model(biomech::buildHumanModelSpec(biomech::referenceSubject(subject), dimension));
     benchmark("human " + biomech::dimensionName(dimension), model);
   }
-  benchmark("random tree (14 bodies)", Model(multibody::randomModelSpec(1, 14)));
+  benchmark("random tree (14 bodies)", Model(testing::randomModelSpec(1, 14)));
   return 0;
 }

@@ -4,14 +4,23 @@ Solves the analytic test problems at several mesh sizes and prints iterations, t
 evaluations and time in Ipopt. For one mid-size problem (brachistochrone, 50 intervals of degree 3) it also
 builds the same LGR transcription in CasADi (same variables, constraints, start point, bounds and Ipopt
 options) and prints the time ratio. CasADi comes from scripts/requirements-bench.txt; without it that part
-is skipped. Run: python benchmarks/bench_ocp.py
+is skipped. Needs a build with the tests (the problems are test fixtures). Run: python benchmarks/bench_ocp.py
 """
 
+import sys
 import time
+from pathlib import Path
 
 import crutchgait  # noqa: F401  (locates the installed package and its C++ module)
 import numpy as np
 from crutchgait._core import ocp
+
+# The analytic problems are test fixtures: the module crutchgait_test_support of the build tree.
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests" / "support"))
+import find_test_support  # noqa: E402
+
+find_test_support.add_to_path()
+import crutchgait_test_support as fixtures  # noqa: E402
 
 PROBLEMS = ["lqr", "bryson_denham", "brachistochrone"]
 MESHES = [(10, 3), (25, 3), (50, 3), (100, 3), (200, 3)]
@@ -25,7 +34,7 @@ def bench_engine():
     for name in PROBLEMS:
         for intervals, degree in MESHES:
             start = time.perf_counter()
-            r = ocp.solve_test_problem(name, intervals=intervals, degree=degree, ipopt_options=IPOPT)
+            r = fixtures.solve_test_problem(name, intervals=intervals, degree=degree, ipopt_options=IPOPT)
             wall = time.perf_counter() - start
             t = r.timing
             build = wall - t["total"]
@@ -38,7 +47,7 @@ def bench_engine():
 
 def casadi_brachistochrone(casadi, intervals, degree, options):
     """The transcription of bench problem 'brachistochrone' rebuilt in CasADi, entry for entry."""
-    nlp = ocp.transcribe_test_problem("brachistochrone", intervals, degree, scaling="none")
+    nlp = fixtures.transcribe_test_problem("brachistochrone", intervals, degree, scaling="none")
     lgr = ocp.lgr(degree)
     nx, nu, g = 3, 1, 9.81
     n = len(nlp["x0"])
@@ -93,7 +102,7 @@ def bench_casadi(intervals=50, degree=3):
     theirs = []
     for _ in range(3):  # best of three: the machine is shared
         start = time.perf_counter()
-        r = ocp.solve_test_problem(
+        r = fixtures.solve_test_problem(
             "brachistochrone", intervals=intervals, degree=degree, scaling="none", ipopt_options=options
         )
         ours.append((time.perf_counter() - start, r))

@@ -4,24 +4,24 @@
 #include <cstdio>
 
 #include "crutchgait/nlp/ocp_solver.hpp"
-#include "crutchgait/ocp/test_problems.hpp"
+#include "crutchgait/testing/test_problems.hpp"
 
 using namespace crutchgait;
 
 namespace {
 
-ocp::AnalyticError solve(const ocp::TestProblem& t, int intervals, int degree, int& iterations) {
+testing::AnalyticError solve(const testing::TestProblem& t, int intervals, int degree, int& iterations) {
   nlp::OcpSolveOptions options;
   options.solver.ipopt.set("tol", 1e-12).set("bound_relax_factor", 0.0).set("max_iter", 500);
   const auto r =
       nlp::solveOcp(t.problem, {transcription::Mesh::uniform(intervals, degree)}, t.guess, options);
   iterations = r.success ? r.iterations : -1;
   const auto& ph = r.phases[0];
-  return ocp::analyticError(t, ph.time, ph.states, ph.control_time, ph.controls, r.objective, ph.tf);
+  return testing::analyticError(t, ph.time, ph.states, ph.control_time, ph.controls, r.objective, ph.tf);
 }
 
 void table(const char* name, const std::vector<std::pair<int, int>>& meshes) {
-  const auto t = ocp::makeTestProblem(name);
+  const auto t = testing::makeTestProblem(name);
   std::printf("\n%s (J* = %.12g)\n", name, t.objective);
   std::printf(
       "| intervals | degree | iterations | objective error | state error | control error | rate (state) |\n");

@@ -45,6 +45,8 @@ echo "== building crutchgait (build tree: $build_dir)"
 "$py" -m pip install -q --no-build-isolation \
   -C build-dir="$build_dir" -C cmake.define.CRUTCHGAIT_BUILD_TESTS=ON "$root"
 export PATH="$venv/bin:$PATH"
+# The test fixtures' Python module (built with the tests, not installed) for pytest and the benchmarks.
+export CRUTCHGAIT_TEST_SUPPORT_DIR="$build_dir/test_support"
 
 case "$job" in
   build) ;;

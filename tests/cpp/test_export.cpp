@@ -18,7 +18,7 @@
 #include "crutchgait/io/osim_export.hpp"
 #include "crutchgait/io/urdf_export.hpp"
 #include "crutchgait/multibody.hpp"
-#include "random_model.hpp"
+#include "crutchgait/testing/random_model.hpp"
 #include "xml_reader.hpp"
 
 using namespace crutchgait::multibody;

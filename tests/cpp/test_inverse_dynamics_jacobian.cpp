@@ -12,7 +12,7 @@
 #include "crutchgait/biomech/human_model.hpp"
 #include "crutchgait/multibody.hpp"
 #include "crutchgait/multibody/inverse_dynamics_jacobian.hpp"
-#include "random_model.hpp"
+#include "crutchgait/testing/random_model.hpp"
 
 using namespace crutchgait::multibody;
 using crutchgait::testing::randomModelSpec;

@@ -14,7 +14,7 @@
 #include "crutchgait/io/model_file.hpp"
 #include "crutchgait/io/reference_models.hpp"
 #include "crutchgait/multibody/model.hpp"
-#include "random_model.hpp"
+#include "crutchgait/testing/random_model.hpp"
 
 using namespace crutchgait;
 using multibody::ModelSpec;

@@ -5,7 +5,7 @@
 #include <random>
 
 #include "crutchgait/multibody.hpp"
-#include "random_model.hpp"
+#include "crutchgait/testing/random_model.hpp"
 
 using namespace crutchgait::multibody;
 using crutchgait::testing::randomModelSpec;

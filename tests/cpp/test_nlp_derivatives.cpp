@@ -5,7 +5,7 @@
 #include <random>
 
 #include "crutchgait/nlp/derivative_check.hpp"
-#include "crutchgait/ocp/test_problems.hpp"
+#include "crutchgait/testing/test_problems.hpp"
 #include "crutchgait/transcription/transcription.hpp"
 
 using namespace crutchgait;
@@ -121,10 +121,10 @@ ocp::Problem randomDenseProblem(unsigned seed) {
 }  // namespace
 
 TEST_CASE("derivatives of every test problem match finite differences") {
-  for (const auto& name : ocp::testProblemNames()) {
+  for (const auto& name : testing::testProblemNames()) {
     for (auto form : {CollocationForm::Differentiation, CollocationForm::Integration}) {
       CAPTURE(name);
-      const auto t = ocp::makeTestProblem(name);
+      const auto t = testing::makeTestProblem(name);
       transcription::TranscriptionOptions options;
       options.form = form;
       Transcription tr(t.problem, {Mesh::fromBreaks({0.0, 0.3, 0.55, 1.0}, 3)}, t.guess, options);

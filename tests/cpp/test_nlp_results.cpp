@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "crutchgait/nlp/ocp_solver.hpp"
-#include "crutchgait/ocp/test_problems.hpp"
+#include "crutchgait/testing/test_problems.hpp"
 #include "crutchgait/user_error.hpp"
 
 using namespace crutchgait;
@@ -34,9 +34,9 @@ void checkComplete(const nlp::OcpResult& r, int states, int controls) {
   CHECK(!r.status_text.empty());
 }
 
-ocp::TestProblem infeasibleProblem() {
+testing::TestProblem infeasibleProblem() {
   // Unit distance in unit time with |v| <= 0.1: no feasible point.
-  auto t = ocp::makeTestProblem("min_energy");
+  auto t = testing::makeTestProblem("min_energy");
   ocp::Problem p;
   ocp::Phase& ph = p.addPhase("main");
   ph.addState("x", {-10, 10}, ocp::Bounds::fixed(0), ocp::Bounds::fixed(1));
@@ -68,7 +68,7 @@ TEST_CASE("an infeasible problem reports 'infeasible' with named violations") {
 }
 
 TEST_CASE("the iteration limit reports 'maximum iterations' and the last iterate") {
-  const auto t = ocp::makeTestProblem("brachistochrone");
+  const auto t = testing::makeTestProblem("brachistochrone");
   nlp::OcpSolveOptions options;
   options.solver.ipopt.set("max_iter", 3);
   const auto r = nlp::solveOcp(t.problem, {Mesh::uniform(5, 3)}, t.guess, options);
@@ -81,7 +81,7 @@ TEST_CASE("the iteration limit reports 'maximum iterations' and the last iterate
 }
 
 TEST_CASE("SIGINT during a solve stops it cleanly with status 'interrupted'") {
-  const auto t = ocp::makeTestProblem("brachistochrone");
+  const auto t = testing::makeTestProblem("brachistochrone");
   nlp::OcpSolveOptions options;
   options.solver.on_iteration = [](const nlp::IterationRecord& it) {
     if (it.iteration == 2) std::raise(SIGINT);
@@ -96,7 +96,7 @@ TEST_CASE("SIGINT during a solve stops it cleanly with status 'interrupted'") {
 }
 
 TEST_CASE("a stop file and an iteration callback stop the solve") {
-  const auto t = ocp::makeTestProblem("brachistochrone");
+  const auto t = testing::makeTestProblem("brachistochrone");
   const std::string stop = (std::filesystem::temp_directory_path() / "crutchgait_test_stop").string();
   std::filesystem::remove(stop);
   nlp::OcpSolveOptions options;
@@ -121,7 +121,7 @@ TEST_CASE("a stop file and an iteration callback stop the solve") {
 }
 
 TEST_CASE("options pass through; bad options and unavailable linear solvers are errors") {
-  const auto t = ocp::makeTestProblem("lqr");
+  const auto t = testing::makeTestProblem("lqr");
   nlp::OcpSolveOptions options;
   options.solver.ipopt.set("hessian_approximation", "limited-memory").set("tol", 1e-9);
   std::ostringstream progress;
@@ -151,7 +151,7 @@ TEST_CASE("options pass through; bad options and unavailable linear solvers are 
 }
 
 TEST_CASE("a guess with missing columns warns and names them; unknown parameters are errors") {
-  auto t = ocp::makeTestProblem("brachistochrone");
+  auto t = testing::makeTestProblem("brachistochrone");
   t.guess.phases[0].columns.erase("v");
   t.guess.phases[0].columns.erase("theta");
   t.guess.phases[0].columns["typo"] = std::vector<double>(t.guess.phases[0].time.size(), 0.0);
@@ -169,7 +169,7 @@ TEST_CASE("a guess with missing columns warns and names them; unknown parameters
 }
 
 TEST_CASE("a solution interpolated onto a finer mesh warm-starts the refined solve") {
-  const auto t = ocp::makeTestProblem("brachistochrone");
+  const auto t = testing::makeTestProblem("brachistochrone");
   nlp::OcpSolveOptions options;
   options.solver.ipopt.set("tol", 1e-10);
   const auto coarse = nlp::solveOcp(t.problem, {Mesh::uniform(4, 3)}, t.guess, options);
@@ -190,7 +190,7 @@ TEST_CASE("a solution interpolated onto a finer mesh warm-starts the refined sol
 }
 
 TEST_CASE("scaling from bounds, from the guess and from the user is reported") {
-  const auto t = ocp::makeTestProblem("brachistochrone");
+  const auto t = testing::makeTestProblem("brachistochrone");
   transcription::TranscriptionOptions options;
   transcription::Transcription by_bounds(t.problem, {Mesh::uniform(3, 3)}, t.guess, options);
   const auto find = [](const transcription::ScalingReport& r, const std::string& name) {

@@ -6,20 +6,20 @@
 #include <cmath>
 
 #include "crutchgait/nlp/ocp_solver.hpp"
-#include "crutchgait/ocp/test_problems.hpp"
+#include "crutchgait/testing/test_problems.hpp"
 
 using namespace crutchgait;
 
 namespace {
 
-ocp::AnalyticError errorAt(const ocp::TestProblem& t, int intervals, int degree) {
+testing::AnalyticError errorAt(const testing::TestProblem& t, int intervals, int degree) {
   nlp::OcpSolveOptions options;
   options.solver.ipopt.set("tol", 1e-12).set("bound_relax_factor", 0.0);
   const auto r =
       nlp::solveOcp(t.problem, {transcription::Mesh::uniform(intervals, degree)}, t.guess, options);
   REQUIRE(r.success);
   const auto& ph = r.phases[0];
-  return ocp::analyticError(t, ph.time, ph.states, ph.control_time, ph.controls, r.objective, ph.tf);
+  return testing::analyticError(t, ph.time, ph.states, ph.control_time, ph.controls, r.objective, ph.tf);
 }
 
 }  // namespace
@@ -27,7 +27,7 @@ ocp::AnalyticError errorAt(const ocp::TestProblem& t, int intervals, int degree)
 TEST_CASE("h-refinement with degree 3: state error of order h^4") {
   for (const char* name : {"lqr", "brachistochrone"}) {
     CAPTURE(name);
-    const auto t = ocp::makeTestProblem(name);
+    const auto t = testing::makeTestProblem(name);
     const double e4 = errorAt(t, 4, 3).states, e8 = errorAt(t, 8, 3).states, e16 = errorAt(t, 16, 3).states;
     const double rate1 = std::log2(e4 / e8), rate2 = std::log2(e8 / e16);
     CHECK(rate1 > 3.5);
@@ -38,7 +38,7 @@ TEST_CASE("h-refinement with degree 3: state error of order h^4") {
 }
 
 TEST_CASE("p-refinement on one interval: exponential convergence") {
-  const auto t = ocp::makeTestProblem("lqr");
+  const auto t = testing::makeTestProblem("lqr");
   double previous = errorAt(t, 1, 2).states;
   for (int degree : {4, 6, 8}) {
     const double e = errorAt(t, 1, degree).states;

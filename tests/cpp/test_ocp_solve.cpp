@@ -3,14 +3,14 @@
 #include <doctest/doctest.h>
 
 #include "crutchgait/nlp/ocp_solver.hpp"
-#include "crutchgait/ocp/test_problems.hpp"
+#include "crutchgait/testing/test_problems.hpp"
 
 using namespace crutchgait;
 
 namespace {
 
 nlp::OcpResult solveTest(
-    const ocp::TestProblem& t, int intervals, int degree,
+    const testing::TestProblem& t, int intervals, int degree,
     transcription::CollocationForm form = transcription::CollocationForm::Differentiation) {
   nlp::OcpSolveOptions options;
   options.transcription.form = form;
@@ -21,15 +21,15 @@ nlp::OcpResult solveTest(
   return nlp::solveOcp(t.problem, {transcription::Mesh::uniform(intervals, degree)}, t.guess, options);
 }
 
-ocp::AnalyticError errorOf(const ocp::TestProblem& t, const nlp::OcpResult& r) {
+testing::AnalyticError errorOf(const testing::TestProblem& t, const nlp::OcpResult& r) {
   const auto& ph = r.phases[0];
-  return ocp::analyticError(t, ph.time, ph.states, ph.control_time, ph.controls, r.objective, ph.tf);
+  return testing::analyticError(t, ph.time, ph.states, ph.control_time, ph.controls, r.objective, ph.tf);
 }
 
 }  // namespace
 
 TEST_CASE("minimum-energy double integrator is solved exactly (cubic state)") {
-  const auto t = ocp::makeTestProblem("min_energy");
+  const auto t = testing::makeTestProblem("min_energy");
   const auto r = solveTest(t, 4, 3);
   REQUIRE(r.success);
   CHECK(r.status_text == "optimal");
@@ -44,7 +44,7 @@ TEST_CASE("minimum-energy double integrator is solved exactly (cubic state)") {
 }
 
 TEST_CASE("scalar LQR matches cosh/sinh solution in both collocation forms") {
-  const auto t = ocp::makeTestProblem("lqr");
+  const auto t = testing::makeTestProblem("lqr");
   for (auto form :
        {transcription::CollocationForm::Differentiation, transcription::CollocationForm::Integration}) {
     const auto r = solveTest(t, 8, 5, form);
@@ -63,7 +63,7 @@ TEST_CASE("scalar LQR matches cosh/sinh solution in both collocation forms") {
 }
 
 TEST_CASE("static parameter with boundary constraint and Mayer term") {
-  const auto t = ocp::makeTestProblem("lqr_parameter");
+  const auto t = testing::makeTestProblem("lqr_parameter");
   const auto r = solveTest(t, 8, 4);
   REQUIRE(r.success);
   CHECK(r.parameters.at("p") == doctest::Approx(t.parameters.at("p")).epsilon(1e-7));
@@ -76,7 +76,7 @@ TEST_CASE("static parameter with boundary constraint and Mayer term") {
 }
 
 TEST_CASE("Bryson-Denham: the state path constraint becomes active on [1/3, 2/3]") {
-  const auto t = ocp::makeTestProblem("bryson_denham");
+  const auto t = testing::makeTestProblem("bryson_denham");
   const auto r = solveTest(t, 9, 4);  // breaks at 1/3 and 2/3 align with the junctions
   REQUIRE(r.success);
   const auto e = errorOf(t, r);
@@ -98,7 +98,7 @@ TEST_CASE("Bryson-Denham: the state path constraint becomes active on [1/3, 2/3]
 }
 
 TEST_CASE("brachistochrone: free final time converges to the cycloid") {
-  const auto t = ocp::makeTestProblem("brachistochrone");
+  const auto t = testing::makeTestProblem("brachistochrone");
   const auto r = solveTest(t, 10, 5);
   REQUIRE(r.success);
   const auto e = errorOf(t, r);
@@ -109,7 +109,7 @@ TEST_CASE("brachistochrone: free final time converges to the cycloid") {
 }
 
 TEST_CASE("per-node data enters the tape as dynamic parameters") {
-  const auto t = ocp::makeTestProblem("data_gain");
+  const auto t = testing::makeTestProblem("data_gain");
   const auto r = solveTest(t, 4, 5);
   REQUIRE(r.success);
   const auto e = errorOf(t, r);
@@ -120,7 +120,7 @@ TEST_CASE("per-node data enters the tape as dynamic parameters") {
 TEST_CASE("per-node overrides of path-constraint and control bounds") {
   for (const char* name : {"swing_path", "swing_control"}) {
     CAPTURE(name);
-    const auto t = ocp::makeTestProblem(name);
+    const auto t = testing::makeTestProblem(name);
     const auto r = solveTest(t, 6, 3);
     REQUIRE(r.success);
     const auto e = errorOf(t, r);
@@ -133,7 +133,7 @@ TEST_CASE("per-node overrides of path-constraint and control bounds") {
 }
 
 TEST_CASE("implicit dynamics (state derivatives as controls + residual constraints) give the same solution") {
-  const auto t = ocp::makeTestProblem("brachistochrone");
+  const auto t = testing::makeTestProblem("brachistochrone");
   ocp::Problem implicit;
   ocp::Phase& ph = implicit.addPhase("main");
   ph.setFinalTime({0.1, 10.0});
@@ -152,7 +152,7 @@ TEST_CASE("implicit dynamics (state derivatives as controls + residual constrain
   CHECK(ph.controls().size() == 4);
   CHECK(ph.controls()[1].name == "der(x)");
   const auto a = solveTest(t, 8, 4);
-  ocp::TestProblem ti = t;
+  testing::TestProblem ti = t;
   ti.problem = implicit;
   const auto b = solveTest(ti, 8, 4);
   REQUIRE(a.success);
@@ -187,7 +187,7 @@ TEST_CASE("two linked phases with a free junction time solve the one-phase probl
   REQUIRE(r.objective_terms.size() == 2);
   CHECK(r.objective_terms[0].name == "first.effort");
   CHECK(r.phases[0].tf == doctest::Approx(r.phases[1].t0).epsilon(1e-10));
-  const auto t = ocp::makeTestProblem("min_energy");
+  const auto t = testing::makeTestProblem("min_energy");
   for (const auto& ph : r.phases)
     for (int j = 0; j < ph.time.size(); ++j)
       CHECK((ph.states.row(j).transpose() - t.states(ph.time[j])).cwiseAbs().maxCoeff() < 1e-6);

@@ -16,13 +16,15 @@
 #include "crutchgait/multibody.hpp"
 #include "crutchgait/run/config_file.hpp"
 #include "crutchgait/run/result_folder.hpp"
-#include "crutchgait/run/synthetic_result.hpp"
+#include "crutchgait/testing/synthetic_result.hpp"
 #include "xml_reader.hpp"
 
 namespace fs = std::filesystem;
 using crutchgait::gait::GaitResult;
 using namespace crutchgait::io;
 using namespace crutchgait::run;
+using crutchgait::testing::syntheticGaitResult;
+using crutchgait::testing::SyntheticResultOptions;
 
 namespace {
 

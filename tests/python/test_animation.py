@@ -2,16 +2,17 @@
 a clear reason when no ffmpeg is found (never a silent skip)."""
 
 import crutchgait
+import crutchgait_test_support as fixtures
 import imageio_ffmpeg
 import pytest
-from crutchgait import _core, animation
+from crutchgait import animation
 from PIL import Image
 
 
 @pytest.fixture(scope="module")
 def result(tmp_path_factory):
     folder = tmp_path_factory.mktemp("animation")
-    _core._write_synthetic_result(str(folder), nodes=15)
+    fixtures.write_synthetic_result(str(folder), nodes=15)
     return crutchgait.load_result(folder)
 
 

@@ -3,8 +3,8 @@
 import subprocess
 import sys
 
+import crutchgait_test_support as fixtures
 import pytest
-from crutchgait import _core
 
 
 def run(*args, cwd=None):
@@ -16,7 +16,7 @@ def run(*args, cwd=None):
 @pytest.fixture(scope="module")
 def result_dir(tmp_path_factory):
     folder = tmp_path_factory.mktemp("cli_result")
-    _core._write_synthetic_result(str(folder), nodes=11)
+    fixtures.write_synthetic_result(str(folder), nodes=11)
     return folder
 
 

@@ -1,13 +1,13 @@
 """The multibody layer from Python: vectorized evaluation agrees with single states and with physics."""
 
+import crutchgait_test_support as fixtures
 import numpy as np
 import pytest
-from crutchgait import _core
 
 
 @pytest.fixture(scope="module")
 def model():
-    return _core._random_model(21, 8)
+    return fixtures.random_model(21, 8)
 
 
 def random_states(model, n, seed=0):

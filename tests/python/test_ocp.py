@@ -1,5 +1,6 @@
 """The optimal-control engine from Python: built-in analytic problems solved, results as numpy arrays."""
 
+import crutchgait_test_support as fixtures
 import numpy as np
 import pytest
 from crutchgait._core import ocp
@@ -15,14 +16,14 @@ def test_lgr_matches_known_values():
 
 
 def test_every_builtin_problem_is_listed_with_a_description():
-    names = dict(ocp.test_problems())
+    names = dict(fixtures.test_problems())
     assert {"lqr", "bryson_denham", "brachistochrone"} <= set(names)
     assert all(names.values())
 
 
 @pytest.mark.parametrize("name", ["lqr", "brachistochrone", "bryson_denham"])
 def test_solution_matches_the_analytic_one(name):
-    r = ocp.solve_test_problem(
+    r = fixtures.solve_test_problem(
         name, intervals=9, degree=4, ipopt_options={"tol": 1e-10, "bound_relax_factor": 0.0}
     )
     assert r.success and r.status == "optimal"
@@ -42,25 +43,25 @@ def test_solution_matches_the_analytic_one(name):
 
 
 def test_iteration_limit_and_bad_options():
-    r = ocp.solve_test_problem("brachistochrone", intervals=5, ipopt_options={"max_iter": 2})
+    r = fixtures.solve_test_problem("brachistochrone", intervals=5, ipopt_options={"max_iter": 2})
     assert r.status == "maximum iterations" and not r.success
     assert r.iterations == 2
     with pytest.raises(ValueError, match="no_such_option"):
-        ocp.solve_test_problem("lqr", ipopt_options={"no_such_option": 1})
+        fixtures.solve_test_problem("lqr", ipopt_options={"no_such_option": 1})
     with pytest.raises(ValueError, match="form"):
-        ocp.solve_test_problem("lqr", form="shooting")
+        fixtures.solve_test_problem("lqr", form="shooting")
 
 
 def test_stop_file_interrupts(tmp_path):
     stop = tmp_path / "stop"
     stop.write_text("")
-    r = ocp.solve_test_problem("brachistochrone", intervals=5, stop_file=str(stop))
+    r = fixtures.solve_test_problem("brachistochrone", intervals=5, stop_file=str(stop))
     assert r.status == "interrupted"
     assert r.stop_reason.startswith("stop file")
     assert np.all(np.isfinite(r.phases[0].state_matrix))
 
 
 def test_derivative_check_passes():
-    rep = ocp.check_test_problem_derivatives("brachistochrone")
+    rep = fixtures.check_test_problem_derivatives("brachistochrone")
     assert rep["passed"], rep["report"]
     assert rep["checked_entries"] > 100

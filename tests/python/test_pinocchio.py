@@ -10,10 +10,10 @@ matrices (CRBA) and torques with an external force and moment must agree to the 
 from __future__ import annotations
 
 import crutchgait
+import crutchgait_test_support as fixtures
 import numpy as np
 import pinocchio as pin
 import pytest
-from crutchgait import _core
 
 STATES = 24
 RELATIVE_TOLERANCE = 1e-9
@@ -81,7 +81,7 @@ def random_states(model, seed: int):
 
 
 MODELS = {
-    **{f"random{seed}": (lambda seed=seed: _core._random_model(seed, 14)) for seed in (1, 2, 3, 7, 11)},
+    **{f"random{seed}": (lambda seed=seed: fixtures.random_model(seed, 14)) for seed in (1, 2, 3, 7, 11)},
     **{
         f"{subject}-{dimension}": (lambda s=subject, d=dimension: crutchgait.reference_model(s, d))
         for subject in ("female_160cm_60kg", "male_185cm_80kg")

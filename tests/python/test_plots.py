@@ -1,9 +1,10 @@
 """Figures and animation: non-empty files with the expected panels and frames."""
 
 import crutchgait
+import crutchgait_test_support as fixtures
 import matplotlib.pyplot as plt
 import pytest
-from crutchgait import _core, animation, plots
+from crutchgait import animation, plots
 from PIL import Image
 
 
@@ -11,8 +12,8 @@ from PIL import Image
 def results(tmp_path_factory):
     mtg = tmp_path_factory.mktemp("mtg")
     torque = tmp_path_factory.mktemp("torque")
-    _core._write_synthetic_result(str(mtg), mtg=True, nodes=21)
-    _core._write_synthetic_result(str(torque), nodes=31)
+    fixtures.write_synthetic_result(str(mtg), mtg=True, nodes=21)
+    fixtures.write_synthetic_result(str(torque), nodes=31)
     return crutchgait.load_result(mtg), crutchgait.load_result(torque)
 
 

@@ -4,6 +4,7 @@ configuration parsing and errors through the one C++ validator."""
 import json
 
 import crutchgait
+import crutchgait_test_support as fixtures
 import numpy as np
 import pytest
 from crutchgait import _core
@@ -12,7 +13,7 @@ from crutchgait import _core
 @pytest.fixture(scope="module")
 def written(tmp_path_factory):
     folder = tmp_path_factory.mktemp("result")
-    arrays = _core._write_synthetic_result(str(folder), mtg=True)
+    arrays = fixtures.write_synthetic_result(str(folder), mtg=True)
     return folder, arrays
 
 
@@ -102,7 +103,7 @@ def test_not_a_result_folder(tmp_path):
 
 
 def test_failed_torque_driven_result_loads(tmp_path):
-    _core._write_synthetic_result(str(tmp_path), success=False)
+    fixtures.write_synthetic_result(str(tmp_path), success=False)
     r = crutchgait.load_result(tmp_path)
     assert r.success is False
     assert r.status == "maximum iterations"

@@ -12,7 +12,6 @@
 #include "crutchgait/io/osim_export.hpp"
 #include "crutchgait/io/urdf_export.hpp"
 #include "crutchgait/multibody.hpp"
-#include "crutchgait/multibody/random_model.hpp"
 
 namespace py = pybind11;
 using namespace crutchgait::multibody;
@@ -420,10 +419,6 @@ void bindMultibody(py::module_& m) {
         return std::make_shared<PyModel>(io::parseModelToml(text, source));
       },
       py::arg("text"), py::arg("source") = "<string>");
-  m.def(
-      "_random_model",
-      [](unsigned seed, int bodies) { return std::make_shared<PyModel>(randomModelSpec(seed, bodies)); },
-      py::arg("seed"), py::arg("bodies"), "A reproducible random kinematic tree (for tests).");
 }
 
 }  // namespace crutchgait::python

@@ -1,52 +1,16 @@
-// Python bindings of the optimal-control engine: LGR data, the built-in analytic test problems, solves with
-// results as numpy arrays, and the derivative checker.
+// Python bindings of the optimal-control engine: LGR data and the results of solves as numpy arrays (the
+// analytic test problems that produce them from Python are in the test-support module).
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
-#include <iostream>
-
 #include "bindings.hpp"
-#include "crutchgait/nlp/derivative_check.hpp"
 #include "crutchgait/nlp/ocp_solver.hpp"
-#include "crutchgait/ocp/test_problems.hpp"
 #include "crutchgait/transcription/lgr.hpp"
 
 namespace py = pybind11;
 
 namespace crutchgait::python {
 namespace {
-
-/// Python option values → typed Ipopt options (bool → "yes"/"no").
-nlp::IpoptOptions ipoptOptions(const py::dict& options) {
-  nlp::IpoptOptions out;
-  for (const auto& [key, value] : options) {
-    const std::string name = py::cast<std::string>(key);
-    if (py::isinstance<py::bool_>(value))
-      out.set(name, py::cast<bool>(value) ? "yes" : "no");
-    else if (py::isinstance<py::int_>(value))
-      out.set(name, py::cast<int>(value));
-    else if (py::isinstance<py::float_>(value))
-      out.set(name, py::cast<double>(value));
-    else if (py::isinstance<py::str>(value))
-      out.set(name, py::cast<std::string>(value));
-    else
-      throw py::type_error("Ipopt option '" + name + "': expected str, int, float or bool");
-  }
-  return out;
-}
-
-transcription::CollocationForm formOf(const std::string& form) {
-  if (form == "differentiation") return transcription::CollocationForm::Differentiation;
-  if (form == "integration") return transcription::CollocationForm::Integration;
-  throw py::value_error("form '" + form + "': expected 'differentiation' or 'integration'");
-}
-
-transcription::ScalingMode scalingOf(const std::string& s) {
-  if (s == "bounds") return transcription::ScalingMode::Bounds;
-  if (s == "guess") return transcription::ScalingMode::Guess;
-  if (s == "none") return transcription::ScalingMode::None;
-  throw py::value_error("scaling '" + s + "': expected 'bounds', 'guess' or 'none'");
-}
 
 py::dict columns(const std::vector<std::string>& names, const Eigen::MatrixXd& m) {
   py::dict d;
@@ -88,16 +52,6 @@ void bindOcp(py::module_& m) {
         return d;
       },
       py::arg("degree"), "LGR points, weights, differentiation (N x N+1) and integration (N x N) matrices.");
-
-  ocp.def(
-      "test_problems",
-      [] {
-        std::vector<std::pair<std::string, std::string>> out;
-        for (const auto& n : ocp::testProblemNames())
-          out.emplace_back(n, ocp::makeTestProblem(n).description);
-        return out;
-      },
-      "Names and descriptions of the built-in problems with analytic solutions.");
 
   py::class_<nlp::PhaseSolution>(ocp, "PhaseSolution")
       .def_readonly("name", &nlp::PhaseSolution::name)
@@ -164,74 +118,6 @@ void bindOcp(py::module_& m) {
                                                py::arg("constraints") = c);
                              })
       .def("summary", &nlp::OcpResult::summary);
-
-  ocp.def(
-      "solve_test_problem",
-      [](const std::string& name, int intervals, int degree, const std::string& form,
-         const std::string& scaling, const py::dict& ipopt_options, bool progress,
-         const std::string& stop_file) {
-        const auto t = ocp::makeTestProblem(name);
-        nlp::OcpSolveOptions options;
-        options.transcription.form = formOf(form);
-        options.transcription.scaling.mode = scalingOf(scaling);
-        options.solver.ipopt = ipoptOptions(ipopt_options);
-        options.solver.progress = progress ? &std::cout : nullptr;
-        options.solver.stop_file = stop_file;
-        nlp::OcpResult r;
-        {
-          py::gil_scoped_release release;
-          r = nlp::solveOcp(t.problem, {transcription::Mesh::uniform(intervals, degree)}, t.guess, options);
-        }
-        const auto& ph = r.phases[0];
-        const auto e =
-            ocp::analyticError(t, ph.time, ph.states, ph.control_time, ph.controls, r.objective, ph.tf);
-        py::object result = py::cast(std::move(r));
-        result.attr("analytic") =
-            py::dict(py::arg("objective") = t.objective, py::arg("final_time") = t.final_time,
-                     py::arg("objective_error") = e.objective, py::arg("final_time_error") = e.final_time,
-                     py::arg("state_error") = e.states, py::arg("control_error") = e.controls);
-        return result;
-      },
-      py::arg("name"), py::arg("intervals") = 10, py::arg("degree") = 3, py::arg("form") = "differentiation",
-      py::arg("scaling") = "bounds", py::arg("ipopt_options") = py::dict(), py::arg("progress") = false,
-      py::arg("stop_file") = "",
-      "Solve a built-in test problem on a uniform mesh; the result carries `analytic` errors.");
-
-  ocp.def(
-      "transcribe_test_problem",
-      [](const std::string& name, int intervals, int degree, const std::string& scaling) {
-        const auto t = ocp::makeTestProblem(name);
-        transcription::TranscriptionOptions options;
-        options.scaling.mode = scalingOf(scaling);
-        transcription::Transcription tr(t.problem, {transcription::Mesh::uniform(intervals, degree)}, t.guess,
-                                        options);
-        std::vector<std::string> vnames, cnames;
-        for (int i = 0; i < tr.variableCount(); ++i) vnames.push_back(tr.variableName(i));
-        for (int i = 0; i < tr.constraintCount(); ++i) cnames.push_back(tr.constraintName(i));
-        return py::dict(py::arg("x0") = tr.initialPoint(), py::arg("x_lower") = tr.variableLower(),
-                        py::arg("x_upper") = tr.variableUpper(), py::arg("g_lower") = tr.constraintLower(),
-                        py::arg("g_upper") = tr.constraintUpper(), py::arg("variable_names") = vnames,
-                        py::arg("constraint_names") = cnames, py::arg("node_fractions") = tr.nodeFractions(0),
-                        py::arg("jacobian_nonzeros") = tr.jacobianRows().size(),
-                        py::arg("hessian_nonzeros") = tr.hessianRows().size());
-      },
-      py::arg("name"), py::arg("intervals") = 10, py::arg("degree") = 3, py::arg("scaling") = "bounds",
-      "The NLP of a test problem: start point, bounds and names (to rebuild it elsewhere, e.g. in CasADi).");
-
-  ocp.def(
-      "check_test_problem_derivatives",
-      [](const std::string& name, int intervals, int degree) {
-        const auto t = ocp::makeTestProblem(name);
-        transcription::Transcription tr(t.problem, {transcription::Mesh::uniform(intervals, degree)},
-                                        t.guess);
-        const auto rep = nlp::checkDerivatives(tr);
-        return py::dict(py::arg("passed") = rep.passed(), py::arg("gradient_error") = rep.gradient_error,
-                        py::arg("jacobian_error") = rep.jacobian_error,
-                        py::arg("hessian_error") = rep.hessian_error,
-                        py::arg("checked_entries") = rep.checked_entries, py::arg("report") = rep.format());
-      },
-      py::arg("name"), py::arg("intervals") = 3, py::arg("degree") = 3,
-      "Finite-difference check of the exact derivatives of a test problem at its guess.");
 }
 
 }  // namespace crutchgait::python

@@ -1,4 +1,4 @@
-#include "crutchgait/run/synthetic_result.hpp"
+#include "crutchgait/testing/synthetic_result.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include "crutchgait/biomech/human_model.hpp"
 #include "crutchgait/multibody.hpp"
 
-namespace crutchgait::run {
+namespace crutchgait::testing {
 
 namespace {
 
@@ -286,8 +286,8 @@ gait::GaitResult syntheticGaitResult(const SyntheticResultOptions& options) {
   std::sort(r.ocp.worst_violations.begin(), r.ocp.worst_violations.end(),
             [](const nlp::Violation& a, const nlp::Violation& b) { return a.violation > b.violation; });
   r.ocp.max_violation = r.ocp.worst_violations.empty() ? 0.0 : r.ocp.worst_violations.front().violation;
-  r.versions = {{"crutchgait", CRUTCHGAIT_VERSION}, {"generator", "run::syntheticGaitResult"}};
+  r.versions = {{"crutchgait", CRUTCHGAIT_VERSION}, {"generator", "testing::syntheticGaitResult"}};
   return r;
 }
 
-}  // namespace crutchgait::run
+}  // namespace crutchgait::testing

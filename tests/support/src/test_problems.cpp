@@ -1,10 +1,12 @@
-#include "crutchgait/ocp/test_problems.hpp"
+#include "crutchgait/testing/test_problems.hpp"
 
 #include <Eigen/LU>
 #include <cmath>
 #include <stdexcept>
 
-namespace crutchgait::ocp {
+namespace crutchgait::testing {
+
+using namespace ocp;
 namespace {
 
 using Eigen::VectorXd;
@@ -282,4 +284,4 @@ AnalyticError analyticError(const TestProblem& problem, const Eigen::VectorXd& s
   return e;
 }
 
-}  // namespace crutchgait::ocp
+}  // namespace crutchgait::testing

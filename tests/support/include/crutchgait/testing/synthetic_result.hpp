@@ -9,7 +9,7 @@
 
 #include "crutchgait/gait/result.hpp"
 
-namespace crutchgait::run {
+namespace crutchgait::testing {
 
 struct SyntheticResultOptions {
   std::string subject = "female_160cm_60kg";
@@ -22,4 +22,4 @@ struct SyntheticResultOptions {
 
 gait::GaitResult syntheticGaitResult(const SyntheticResultOptions& options = {});
 
-}  // namespace crutchgait::run
+}  // namespace crutchgait::testing

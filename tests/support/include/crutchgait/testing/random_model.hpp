@@ -1,13 +1,23 @@
 // A reproducible random kinematic tree (like Pinocchio's humanoidRandom) for testing algorithms and
 // exporters independently of the human models: multi-step joints (rotations and translations about random
-// axes, some locked), welds, frame offsets.
+// axes, some locked), welds, frame offsets. A test fixture (crutchgait_test_support), not part of the
+// library.
 #pragma once
 
 #include <random>
 
 #include "crutchgait/multibody/model.hpp"
 
-namespace crutchgait::multibody {
+namespace crutchgait::testing {
+
+using multibody::BodySpec;
+using multibody::JointSpec;
+using multibody::JointStepSpec;
+using multibody::Mat3;
+using multibody::ModelSpec;
+using multibody::MotionType;
+using multibody::rotationXYZ;
+using multibody::Vec3;
 
 inline ModelSpec randomModelSpec(unsigned seed, int bodies) {
   std::mt19937 rng(seed);
@@ -29,7 +39,8 @@ inline ModelSpec randomModelSpec(unsigned seed, int bodies) {
     JointSpec joint;
     joint.name = "j" + std::to_string(b);
     joint.child = body.name;
-    joint.parent = b == 0 ? "ground" : "b" + std::to_string(std::uniform_int_distribution<int>(0, b - 1)(rng));
+    joint.parent =
+        b == 0 ? "ground" : "b" + std::to_string(std::uniform_int_distribution<int>(0, b - 1)(rng));
     joint.location_in_parent = 0.4 * vec();
     joint.orientation_in_parent = vec();
     joint.location_in_child = 0.1 * vec();
@@ -37,7 +48,8 @@ inline ModelSpec randomModelSpec(unsigned seed, int bodies) {
     const int steps = b == 0 ? 6 : (b % 5 == 4 ? 0 : 1 + static_cast<int>(std::abs(u(rng)) * 3));
     for (int s = 0; s < steps; ++s) {
       JointStepSpec step;
-      step.type = (b == 0 && s < 3) || (s == 1 && b % 3 == 0) ? MotionType::Translation : MotionType::Rotation;
+      step.type =
+          (b == 0 && s < 3) || (s == 1 && b % 3 == 0) ? MotionType::Translation : MotionType::Rotation;
       step.axis = vec().normalized();
       if (s == 2 && b % 4 == 1) {
         step.value = u(rng);  // locked step
@@ -51,4 +63,4 @@ inline ModelSpec randomModelSpec(unsigned seed, int bodies) {
   return spec;
 }
 
-}  // namespace crutchgait::multibody
+}  // namespace crutchgait::testing

@@ -1,5 +1,5 @@
-// Optimal control problems with known analytic solutions: the verification suite of the engine, also used
-// by the benchmark and exposed to Python.
+// Optimal control problems with known analytic solutions: the verification suite of the engine, used by the
+// tests and the benchmarks (C++ and, through the crutchgait_test_support module, Python).
 #pragma once
 
 #include <Eigen/Core>
@@ -11,7 +11,10 @@
 #include "crutchgait/ocp/guess.hpp"
 #include "crutchgait/ocp/problem.hpp"
 
-namespace crutchgait::ocp {
+namespace crutchgait::testing {
+
+using ocp::Guess;
+using ocp::Problem;
 
 struct TestProblem {
   std::string name, description;
@@ -41,4 +44,4 @@ AnalyticError analyticError(const TestProblem& problem, const Eigen::VectorXd& s
                             const Eigen::MatrixXd& states, const Eigen::VectorXd& control_time,
                             const Eigen::MatrixXd& controls, double objective, double final_time);
 
-}  // namespace crutchgait::ocp
+}  // namespace crutchgait::testing
