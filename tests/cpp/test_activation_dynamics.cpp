@@ -6,7 +6,7 @@
 #include "crutchgait/gait/actuation/mtg.hpp"
 #include "crutchgait/gait/physics_checks.hpp"
 #include "crutchgait/gait/solve.hpp"
-#include "crutchgait/io/config_file.hpp"
+#include "crutchgait/run/config_file.hpp"
 
 using namespace crutchgait;
 
@@ -32,7 +32,7 @@ double integrateActivation(const nlp::PhaseSolution& p, int excitation, double a
 }  // namespace
 
 TEST_CASE("MTG activation dynamics: the solve converges and activations follow the excitations' law") {
-  const gait::GaitConfig config = io::parseConfigToml(
+  const gait::GaitConfig config = run::parseConfigToml(
       "[actuation]\ntype = \"mtg\"\nactivation_dynamics = true\n[mesh]\nintervals = 30\n", "activation.toml");
   const gait::GaitResult r = gait::solveGait(config);
   INFO(r.ocp.summary());

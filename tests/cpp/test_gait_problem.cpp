@@ -9,9 +9,9 @@
 #include "crutchgait/gait/guess.hpp"
 #include "crutchgait/gait/problem.hpp"
 #include "crutchgait/gait/solve.hpp"
-#include "crutchgait/io/config_file.hpp"
 #include "crutchgait/multibody.hpp"
 #include "crutchgait/nlp/derivative_check.hpp"
+#include "crutchgait/run/config_file.hpp"
 #include "crutchgait/transcription/transcription.hpp"
 #include "crutchgait/user_error.hpp"
 
@@ -21,7 +21,7 @@ using gait::GaitConfig;
 namespace {
 
 GaitConfig config(const std::string& text) {
-  return io::parseConfigToml(text, "test.toml");
+  return run::parseConfigToml(text, "test.toml");
 }
 
 /// The central half of a swing window.
@@ -143,12 +143,18 @@ TEST_CASE("the parametric guess follows the contact schedule") {
                 1e-9);  // mid-stance the contact is on the ground (at lift-off the leg may not reach)
       }
     }
-    // One cycle later everything is where it started, one stride ahead.
+    // One cycle later everything is where it started, one stride ahead. Not so for the arms of crutches
+    // that move on their own (four- and two-point): their inverse kinematics, continued from sample to
+    // sample, may end the cycle on the other elbow branch; the solver's periodicity constraints close it.
     const int tx = m.coordinateIndex("pelvis_tx");
     const Eigen::RowVectorXd first = motion.q.row(0), last = motion.q.row(motion.q.rows() - 1);
     CHECK(last[tx] - first[tx] == doctest::Approx(g->config.gait.stride));
-    for (int i = 0; i < m.nq(); ++i)
-      if (i != tx) CHECK(last[i] == doctest::Approx(first[i]).epsilon(1e-6).scale(1.0));
+    for (int i = 0; i < m.nq(); ++i) {
+      const std::string& name = m.coordinates()[i].name;
+      const bool arm = name.rfind("arm_", 0) == 0 || name.rfind("elbow_", 0) == 0;
+      if (i != tx && (g->schedule.crutchesPaired() || !arm))
+        CHECK(last[i] == doctest::Approx(first[i]).epsilon(1e-6).scale(1.0));
+    }
   }
 }
 

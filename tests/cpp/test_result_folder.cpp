@@ -12,16 +12,19 @@
 #include <string>
 #include <vector>
 
-#include "crutchgait/io/config_file.hpp"
 #include "crutchgait/io/model_file.hpp"
-#include "crutchgait/io/result_folder.hpp"
-#include "crutchgait/io/synthetic_result.hpp"
 #include "crutchgait/multibody.hpp"
+#include "crutchgait/run/config_file.hpp"
+#include "crutchgait/run/result_folder.hpp"
+#include "crutchgait/testing/synthetic_result.hpp"
 #include "xml_reader.hpp"
 
 namespace fs = std::filesystem;
 using crutchgait::gait::GaitResult;
 using namespace crutchgait::io;
+using namespace crutchgait::run;
+using crutchgait::testing::syntheticGaitResult;
+using crutchgait::testing::SyntheticResultOptions;
 
 namespace {
 
@@ -375,7 +378,7 @@ TEST_CASE("uniqueResultFolder never reuses a non-empty folder unless asked to") 
   fs::create_directories(base.string() + "-2");
   std::ofstream(fs::path(base.string() + "-2") / "x") << "x";
   CHECK(uniqueResultFolder(base.string(), false) == base.string() + "-3");
-  CHECK_THROWS_AS(uniqueResultFolder("", false), std::invalid_argument);
+  CHECK_THROWS_AS(uniqueResultFolder("", false), crutchgait::UserError);
   fs::remove_all(base);
   fs::remove_all(base.string() + "-2");
 }

@@ -4,6 +4,7 @@ configuration parsing and errors through the one C++ validator."""
 import json
 
 import crutchgait
+import crutchgait_test_support as fixtures
 import numpy as np
 import pytest
 from crutchgait import _core
@@ -12,7 +13,7 @@ from crutchgait import _core
 @pytest.fixture(scope="module")
 def written(tmp_path_factory):
     folder = tmp_path_factory.mktemp("result")
-    arrays = _core._write_synthetic_result(str(folder), mtg=True)
+    arrays = fixtures.write_synthetic_result(str(folder), mtg=True)
     return folder, arrays
 
 
@@ -102,7 +103,7 @@ def test_not_a_result_folder(tmp_path):
 
 
 def test_failed_torque_driven_result_loads(tmp_path):
-    _core._write_synthetic_result(str(tmp_path), success=False)
+    fixtures.write_synthetic_result(str(tmp_path), success=False)
     r = crutchgait.load_result(tmp_path)
     assert r.success is False
     assert r.status == "maximum iterations"
@@ -152,3 +153,23 @@ def test_config_schema_covers_every_key():
     data = crutchgait.default_config().as_dict()
     assert paths == {f"{s}.{k}" for s, keys in data.items() for k in keys}
     assert all(k["doc"] and k["type"] for k in schema)
+
+
+def test_user_errors_are_one_value_error_with_file_key_value_expected(tmp_path):
+    assert crutchgait.ConfigError is crutchgait.UserError and issubclass(crutchgait.UserError, ValueError)
+    with pytest.raises(crutchgait.UserError) as config_error:
+        crutchgait.parse_config("[gait]\nspeed = 0.0\n", "run.toml")
+    e = config_error.value
+    assert (e.file, e.key, e.value, e.expected) == (
+        "run.toml",
+        "gait.speed",
+        "0.0",
+        "a number in [0.05, 3.0]",
+    )
+    assert str(e) == "run.toml: gait.speed: value 0.0: expected a number in [0.05, 3.0]"
+    with pytest.raises(crutchgait.UserError) as model_error:
+        crutchgait.load_model(tmp_path / "missing.toml")
+    assert (model_error.value.file, model_error.value.key) == (str(tmp_path / "missing.toml"), "file")
+    with pytest.raises(crutchgait.UserError) as subject_error:
+        crutchgait.reference_model("giant", "2d")
+    assert (subject_error.value.key, subject_error.value.value) == ("subject", "'giant'")

@@ -34,7 +34,7 @@ int ContactSet::index(const std::string& name) const {
     if (contacts[i].name == name) return static_cast<int>(i);
     valid += (i ? ", " : "") + contacts[i].name;
   }
-  throw std::invalid_argument("no contact named '" + name + "' (contacts: " + valid + ")");
+  throw std::logic_error("no contact named '" + name + "' (contacts: " + valid + ")");
 }
 
 namespace {

@@ -63,7 +63,7 @@ void kinematicChecks(const GaitResult& r, const multibody::Model& model, const P
       if (t.name == set.contacts[c].name) reported[c] = &t;
   for (size_t c = 0; c < nc; ++c)
     if (!reported[c])
-      throw std::invalid_argument("physics checks: the result has no contact " + set.contacts[c].name);
+      throw std::logic_error("physics checks: the result has no contact " + set.contacts[c].name);
   double off_axis = 0.0, pull = 0.0;
   ContactState<double> state;
   for (Eigen::Index k = 0; k < n; ++k) {

@@ -12,7 +12,6 @@
 #include "crutchgait/io/osim_export.hpp"
 #include "crutchgait/io/urdf_export.hpp"
 #include "crutchgait/multibody.hpp"
-#include "crutchgait/multibody/random_model.hpp"
 
 namespace py = pybind11;
 using namespace crutchgait::multibody;
@@ -317,7 +316,6 @@ std::shared_ptr<PyModel> buildModel(double height, double mass, const std::strin
 
 void bindMultibody(py::module_& m) {
   py::register_exception<ModelError>(m, "ModelError", PyExc_ValueError);
-  py::register_exception<io::ModelFileError>(m, "ModelFileError", PyExc_ValueError);
   py::register_exception<io::ExportError>(m, "ExportError", PyExc_ValueError);
 
   py::class_<PyModel, std::shared_ptr<PyModel>>(m, "Model",
@@ -421,10 +419,6 @@ void bindMultibody(py::module_& m) {
         return std::make_shared<PyModel>(io::parseModelToml(text, source));
       },
       py::arg("text"), py::arg("source") = "<string>");
-  m.def(
-      "_random_model",
-      [](unsigned seed, int bodies) { return std::make_shared<PyModel>(randomModelSpec(seed, bodies)); },
-      py::arg("seed"), py::arg("bodies"), "A reproducible random kinematic tree (for tests).");
 }
 
 }  // namespace crutchgait::python

@@ -24,7 +24,7 @@ struct GaitSolveOptions {
 nlp::IpoptOptions ipoptOptionsFor(const GaitConfig& config);
 
 /// Build, solve, post-process. Never throws for solver failures (the result carries the status); throws
-/// std::invalid_argument / ConfigError for configurations that cannot be built.
+/// crutchgait::UserError for configurations that cannot be built.
 GaitResult solveGait(const GaitConfig& config, const GaitSolveOptions& options = {});
 
 /// Post-processing of any OCP result of a gait problem (also of a failed or interrupted one).

@@ -8,7 +8,7 @@
 
 #include "crutchgait/gait/result.hpp"
 
-namespace crutchgait::io {
+namespace crutchgait::run {
 
 /// Version of the folder layout written by writeResultFolder (result.json "format_version"). Readers refuse
 /// versions above the one they know; it goes up whenever a file, a column or a key changes meaning.
@@ -21,10 +21,11 @@ void writeResultFolder(const gait::GaitResult& result, const std::string& dir);
 
 /// The folder to write a run into, never overwriting a previous run silently: `requested` itself when it
 /// does not exist, is an empty directory, or `overwrite` is true; otherwise the first of `<requested>-2`,
-/// `<requested>-3`, ... that does not exist or is an empty directory. Trailing slashes are ignored.
+/// `<requested>-3`, ... that does not exist or is an empty directory. Trailing slashes are ignored; an empty
+/// name is a UserError.
 std::string uniqueResultFolder(const std::string& requested, bool overwrite);
 
 /// result.json as text (pretty-printed), as writeResultFolder writes it; `files` lists the folder's files.
 std::string resultJson(const gait::GaitResult& result, const std::vector<std::string>& files);
 
-}  // namespace crutchgait::io
+}  // namespace crutchgait::run
