@@ -1,12 +1,14 @@
 """Benchmark of the crutch-gait convergence matrix (not a test).
 
-Solves every configuration of issue 4's matrix from its default initial guess with the C++ program
-`crutchgait-solve` (one process per case, single-threaded linear algebra), and prints per configuration:
+Solves every configuration of the convergence matrix (examples/*.toml) from its default initial guess
+with the C++ program `crutchgait-solve` (one process per case, single-threaded linear algebra), and prints
+per configuration:
 status, iterations, wall time against its target, the share of NLP evaluations (functions + derivatives)
 in the solve, peak memory (RSS) against its limit, the objective, the peak vertical force per foot and
-crutch in body weights, and the physics checks of the solution. Then the loads against the reference
-(design section 8): swing-through ~0.6 BW per crutch and ~1.1 BW under the healthy foot; three-point
-(60 kg) ~200 N per crutch and ~200 N on the feet at the same time, a little over body weight in total.
+crutch in body weights, and the physics checks of the solution. Then the loads against those the earlier
+MATLAB/GPOPS-II formulation of predictive crutch gait reported (docs/sources.md): swing-through ~0.6 BW
+per crutch and ~1.1 BW under the healthy foot; three-point (60 kg) ~200 N per crutch and ~200 N on the
+feet at the same time, a little over body weight in total.
 
 Run:   python benchmarks/bench_gait.py [--only NAME ...] [--quick] [--keep DIR]
        (--quick: the 2D cases only; --keep: leave the result folders in DIR)
@@ -36,7 +38,7 @@ NLP_SHARE_TARGET = 0.30
 @dataclass
 class Case:
     name: str  # examples/<name>.toml
-    time_target_s: float | None  # issue 4's target, where it sets one
+    time_target_s: float | None  # solve-time target (2D default ≤ 10 s, 2.5D MTG ≤ 60 s, 3D MTG ≤ 300 s)
     rss_limit_mb: float
 
 
@@ -100,7 +102,7 @@ def vertical_grf(folder: Path) -> dict[str, np.ndarray]:
 
 
 def reference_line(case: Case, result: dict) -> str:
-    """The loads the reference reports, next to ours."""
+    """The loads the earlier formulation reported (docs/sources.md), next to ours."""
     peaks = {k: v["vertical_bw"] for k, v in result.get("peaks", {}).items()}
     roles = {c["name"]: c for c in result.get("contacts", [])}
     crutch = max(v for k, v in peaks.items() if roles[k]["kind"] == "crutch")
@@ -168,7 +170,7 @@ def main() -> int:
         results[case.name] = run_case(program, case, out_root)
         print_row(case, results[case.name])
         sys.stdout.flush()
-    print("\nloads against the reference (design section 8)")
+    print("\nloads against the earlier formulation's (docs/sources.md)")
     for case in cases:
         r = results[case.name]
         if r.get("success"):

@@ -43,7 +43,7 @@ TEST_CASE("segment masses of the body partition add up to the subject mass") {
   }
 }
 
-TEST_CASE("length ratios match the L/H column of literature.md") {
+TEST_CASE("length ratios match de Leva 1996 Table 4 lengths over the reference statures") {
   CHECK(deLevaLengthRatio(DeLevaSegment::Head, Sex::Male) == doctest::Approx(0.1168).epsilon(5e-4));
   CHECK(deLevaLengthRatio(DeLevaSegment::Trunk, Sex::Male) == doctest::Approx(0.3055).epsilon(5e-4));
   CHECK(deLevaLengthRatio(DeLevaSegment::Thigh, Sex::Male) == doctest::Approx(0.2425).epsilon(5e-4));

@@ -1,6 +1,6 @@
-// Smooth switches, foot–ground sphere contact (Falisse 2019 form, literature.md §3.1), foot wrench and
-// centre of pressure, crutch–ground axial contact (design §5): literature magnitudes, physical sanity and
-// first/second derivatives through CppAD against finite differences.
+// Smooth switches, foot–ground sphere contact (Falisse et al. 2019 form), foot wrench and centre of
+// pressure, crutch–ground axial contact (the earlier formulation's law; docs/sources.md): literature
+// magnitudes, physical sanity and first/second derivatives through CppAD against finite differences.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -68,7 +68,7 @@ TEST_CASE("smooth switches stay within their documented errors and are C-infinit
   }
 }
 
-TEST_CASE("sphere contact: Hertz magnitudes of literature.md section 3.1") {
+TEST_CASE("sphere contact: Hertz magnitudes of Falisse et al. 2019's 3D parameters") {
   const SphereContactParameters p;  // E = 1e6, R = 0.032: F ≈ 8.43e4·δ^{3/2}
   CHECK(sphere(p, 0.032 - 0.013).normal_force == doctest::Approx(130.0).epsilon(0.01));
   CHECK(sphere(p, 0.032 - 0.028).normal_force == doctest::Approx(400.0).epsilon(0.01));
@@ -180,7 +180,8 @@ TEST_CASE("sphere contact derivatives through CppAD (first and second order)") {
 
 TEST_CASE("foot wrench: resultant, moment about any point, COP inside the contact hull") {
   const SphereContactParameters p;
-  // The 6 right-foot spheres of literature.md §3.1 placed under a flat foot, with random heights/velocities.
+  // The 6 right-foot spheres of Falisse et al. 2019's 3D model placed under a flat foot, with random
+  // heights/velocities.
   const std::vector<V3> layout = {{0.0019, 0.0, -0.0038}, {0.1484, 0.0, -0.0287}, {0.1330, 0.0, 0.0516},
                                   {0.0662, 0.0, 0.0264},  {0.2400, 0.0, -0.0188}, {0.2250, 0.0, 0.0619}};
   std::mt19937 rng(5);

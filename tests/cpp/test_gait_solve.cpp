@@ -40,8 +40,8 @@ TEST_CASE("2D swing-through, ideal torques, 20 intervals: optimal, and physicall
     CHECK(passed.at("residuals_within_bounds"));
   }
 
-  // Peak loads of the reference's magnitude (design section 8: ~0.6 BW per crutch, ~1.1 BW healthy foot);
-  // a coarse mesh, so the band is wide.
+  // Peak loads of the magnitude the earlier formulation reported (docs/sources.md: ~0.6 BW per crutch,
+  // ~1.1 BW healthy foot); a coarse mesh, so the band is wide.
   for (const auto& c : r.contacts) {
     const double peak = c.force.col(1).maxCoeff() / r.body_weight_n;
     if (c.kind == "crutch") CHECK((peak > 0.3 && peak < 1.0));

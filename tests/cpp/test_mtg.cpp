@@ -1,6 +1,7 @@
-// Muscle torque generators: parameter sets against the literature numbers (literature.md §1.2–1.6), curve
-// properties, sign mappings onto OpenSim coordinates, weakness, activation dynamics, file errors, and
-// first/second derivatives through a CppAD tape against finite differences.
+// Muscle torque generators: parameter sets against the literature numbers (Anderson et al. 2007 Table 3,
+// Millard et al. 2019's Gymnast set; docs/sources.md), curve properties, sign mappings onto OpenSim
+// coordinates, weakness, activation dynamics, file errors, and first/second derivatives through a CppAD
+// tape against finite differences.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -22,7 +23,7 @@ std::string mtgFile(const std::string& name) {
   return kModels + "/mtg/" + name + ".toml";
 }
 
-const SubjectScaling kAndersonReference{75.0, 1.75};  // the subject of literature.md §1.3
+const SubjectScaling kAndersonReference{75.0, 1.75};  // the subject of the derived table below
 const SubjectScaling kGymnast{69.6, 1.732};
 
 const MtgGenerator& generator(const MtgSet& set, const std::string& coordinate,
@@ -53,8 +54,9 @@ bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
 
-// Literature.md §1.3: τ_iso for 75 kg / 1.75 m, angle of peak [deg, Anderson convention], ω_max, the
-// tv_half RBDL uses and tv_ecc = 1.1 + 0.2·c6.
+// Derived from Anderson et al. 2007 Table 3 by hand (not by the code under test): τ_iso = c1·m·g·h for
+// 75 kg / 1.75 m, angle of peak c3 [deg, Anderson convention], ω_max = |2c4c5/(c5 − 3c4)|, the tv_half
+// RBDL uses and tv_ecc = 1.1 + 0.2·c6.
 struct AndersonDerived {
   const char* file;
   const char* coordinate;
@@ -111,7 +113,7 @@ double isometricActive(const MtgGenerator& g, double theta) {
 
 }  // namespace
 
-TEST_CASE("Anderson 2007 sets reproduce the derived quantities of literature.md section 1.3") {
+TEST_CASE("Anderson 2007 sets reproduce the quantities derived from Table 3") {
   for (const auto& row : kAndersonDerived) {
     const std::string label = std::string(row.file) + " " + row.coordinate + " " + row.direction;
     CAPTURE(label);
@@ -269,7 +271,7 @@ TEST_CASE("Gymnast set: published τ_iso at θ_opt, passive curve through θ_zer
     const double slope = (passive(r.theta_one + h) - passive(r.theta_one - h)) / (2 * h);
     CHECK(std::abs(slope) == doctest::Approx(4.6 * r.tau_iso / std::abs(dtheta)).epsilon(1e-6));
   }
-  // The Gymnast ankle rows are Anderson's young-male curves with τ_iso ×1.136 (literature.md §1.5).
+  // The Gymnast ankle rows are Anderson's young-male curves with τ_iso ×1.136 (RBDL GymnastWholeBody).
   const MtgSet anderson = loadMtgSet(mtgFile("anderson2007_young_male"), kGymnast);
   const MtgGenerator& pf_g = generator(gymnast, "ankle_angle", "plantarflexion");
   const MtgGenerator& pf_a = generator(anderson, "ankle_angle", "plantarflexion");
@@ -298,7 +300,7 @@ TEST_CASE("generic set: normalised strengths scale with the subject; passive onl
   CHECK(mtgTorque<double>(pairs[1], 0.0, 0.0, -2.0, 0.0).passive > 10.0);
   CHECK(mtgTorque<double>(pairs[1], 0.0, 0.0, 0.45, 0.0).passive < -10.0);
   CHECK(std::abs(mtgTorque<double>(pairs[1], 0.0, 0.0, -0.3, 0.0).passive) < 1e-3);
-  // Every coordinate the design's 3D model actuates is covered by Anderson + Gymnast + generic.
+  // Every coordinate the 3D model actuates is covered by Anderson + Gymnast + generic.
   const MtgSet anderson = loadMtgSet(mtgFile("anderson2007_young_male"), kAndersonReference);
   const MtgSet gymnast = loadMtgSet(mtgFile("gymnast_whole_body"), kAndersonReference);
   const std::vector<std::string> all = {

@@ -1,5 +1,6 @@
-// Passive limit torques and damping: file values against literature.md §1.7(a), sign and stiffness sanity
-// in OpenSim conventions, derivatives through CppAD, file errors.
+// Passive limit torques and damping: file values against PredSim's table (Falisse et al. 2019 after
+// Anderson & Pandy 2001, docs/sources.md), sign and stiffness sanity in OpenSim conventions, derivatives
+// through CppAD, file errors.
 #include <doctest/doctest.h>
 
 #include <filesystem>
@@ -22,7 +23,7 @@ struct LiteratureRow {
   const char* coordinate;
   double k1, k2, k3, k4, lower, upper;
 };
-// literature.md §1.7(a) (PredSim default_coord_lim_torq_coeff.csv).
+// PredSim default_coord_lim_torq_coeff.csv (Falisse et al. 2019 after Anderson & Pandy 2001).
 const LiteratureRow kRows[] = {
     {"hip_flexion", -2.44, 5.05, 1.51, -21.88, -0.6981, 1.81},
     {"hip_adduction", -0.03, 14.94, 0.03, -14.94, -0.5, 0.5},

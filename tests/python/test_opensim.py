@@ -12,7 +12,7 @@ Two real (coarse, few-iteration) solves leave result folders: a 2D swing-through
   match our forward kinematics to 1e-9 at sample frames;
 - the exporter's mapping of joint step sequences onto CustomJoints (locked steps before, between and after
   the driven ones, offsets with rotations) holds in OpenSim for positions, velocities and kinetic energy at
-  random states, for a purpose-made model file and for the reference models. (Velocities catch what
+  random states, for a purpose-made model file and for the reference subjects' models. (Velocities catch what
   positions cannot: Simbody's FunctionBased mobilizer leaves Constant rotation angles out of its velocity
   Jacobian, so the exporter must not write locked rotations between driven ones as Constant axes.)
 """

@@ -10,8 +10,8 @@ namespace {
 
 constexpr int kRows = 21;
 
-// de Leva 1996, Table 4, as transcribed in /work/shared/reference/literature.md section 2.1 (secondary:
-// deLeva-G, cross-checked against biobuddy). Order = DeLevaSegment.
+// de Leva 1996, Table 4, read in a third-party transcription and cross-checked against biobuddy
+// (docs/sources.md). Order = DeLevaSegment.
 // name, origin, other, length [m], mass %, CoM % (printed), r_sag %, r_trans %, r_long %
 constexpr DeLevaRow kMale[kRows] = {
     {"head", "VERT", "MIDG", 0.2033, 6.94, 59.76, 36.2, 37.6, 31.2},

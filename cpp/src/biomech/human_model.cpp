@@ -24,19 +24,19 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 
 // Geometry that de Leva's Table 4 does not give (sources and status in docs/models.md).
-constexpr double kAnkleHeightRatio = 0.039;            // Winter Fig. 4.1 (literature.md 2.2)
-constexpr double kHeelBehindAnkleRatio = 6.0 / 180.0;  // gait2d manual (literature.md 2.2)
-constexpr double kFootWidthRatio = 0.055;              // Winter Fig. 4.1 (literature.md 2.2)
+constexpr double kAnkleHeightRatio = 0.039;            // Winter 2009, Fig. 4.1
+constexpr double kHeelBehindAnkleRatio = 6.0 / 180.0;  // gait2d manual (van den Bogert 2010)
+constexpr double kFootWidthRatio = 0.055;              // Winter 2009, Fig. 4.1
 constexpr double kHipHalfWidthRatio = 0.0835 / 1.80;   // assumption: OpenSim gait2392 hip offset / stature
 constexpr double kShoulderHalfWidthRatio = 0.10;       // assumption
 constexpr double kMtpFromHeel = 0.72;                  // assumption: MTP joint at 72 % of heel->toe tip
 constexpr double kToeMassFraction = 0.14;              // assumption: toes' share of the foot mass
-constexpr double kHeelRadius = 0.032;  // Falisse et al. 2019 sphere radius (literature.md 3.1)
-constexpr double kBallRadius = 0.025;  // assumption
-constexpr double kToeRadius = 0.020;   // assumption
+constexpr double kHeelRadius = 0.032;                  // Falisse et al. 2019 sphere radius
+constexpr double kBallRadius = 0.025;                  // assumption
+constexpr double kToeRadius = 0.020;                   // assumption
 constexpr double kPlanarShoulderAdduction = -20.0 * kDeg;  // 2D: arms abducted 20 deg (tips ~0.25-0.3 m out)
 constexpr double kCrutchShaftAngle = 20.0 * kDeg;          // mid of the clinical 15-30 deg elbow flexion
-constexpr double kCrutchTipRadius = 0.020;                 // literature.md 3.3 suggestion
+constexpr double kCrutchTipRadius = 0.020;                 // assumption: no published crutch-tip data
 constexpr double kCrutchTubeRadius = 0.011;                // assumption: 22 mm aluminium tube
 
 /// Coordinates become free from this variant on.

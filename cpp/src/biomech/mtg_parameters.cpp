@@ -19,12 +19,12 @@ std::string numberText(double v) {
   return out.str();
 }
 
-// Anderson 2007 concentric torque–velocity ratio (literature.md §1.1).
+// Anderson, Madigan & Nussbaum 2007 concentric torque–velocity ratio (docs/sources.md).
 double andersonConcentricRatio(double c4, double c5, double omega) {
   return (2.0 * c4 * c5 + omega * (c5 - 3.0 * c4)) / (2.0 * c4 * c5 + omega * (2.0 * c5 - 4.0 * c4));
 }
 
-// RBDL's rules replacing Anderson's velocity branches (literature.md §1.4).
+// The rules of Millard et al. 2019 (as in RBDL) replacing Anderson's velocity branches (docs/sources.md).
 VelocityCurve andersonVelocityCurve(double c4, double c5, double c6) {
   const double omega_max = std::abs(2.0 * c4 * c5 / (c5 - 3.0 * c4));
   const double tv_half = std::min(andersonConcentricRatio(c4, c5, 0.5 * omega_max), 0.45);

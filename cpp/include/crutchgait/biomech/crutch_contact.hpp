@@ -1,6 +1,7 @@
-// Crutch–ground contact of the reference framework (design §5): a force along the crutch axis whose
-// magnitude k·δ^{3/2} + c·δ^{3/2}·δ̇ follows the tip's vertical penetration δ and its rate, never pulling;
-// optionally a tanh friction on the tip's horizontal slip. Ground plane y = 0; templated on the scalar.
+// Crutch–ground contact of the earlier MATLAB/GPOPS-II formulation (docs/sources.md): a force along the
+// crutch axis whose magnitude k·δ^{3/2} + c·δ^{3/2}·δ̇ follows the tip's vertical penetration δ and its
+// rate, never pulling; optionally a tanh friction on the tip's horizontal slip. Ground plane y = 0;
+// templated on the scalar.
 #pragma once
 
 #include <cmath>
@@ -37,7 +38,7 @@ struct CrutchContactForce {
   S magnitude;                ///< axial force magnitude ≥ 0 [N]
 };
 
-/// tip, axis_point: world positions of the crutch tip and of the point up the shaft (0.4 m in the design);
+/// tip, axis_point: world positions of the crutch tip and of the point up the shaft (0.4 m in the models);
 /// tip_velocity: world velocity of the tip.
 template <class S>
 CrutchContactForce<S> crutchContactForce(const CrutchContactParameters& p, const Vector3<S>& tip,

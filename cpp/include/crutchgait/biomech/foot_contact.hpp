@@ -22,7 +22,7 @@ enum class FrictionSaturation {
 /// Smoothing of min(v_r, 1) in the Falisse friction law: error ≤ 0.005 (at v_r = 1).
 inline constexpr double kFrictionMinSmoothing = 0.01;
 
-/// Parameters of literature.md §3.1 (3D Falisse-type model defaults).
+/// Parameters of the smooth sphere contact; defaults: Falisse et al. 2019's 3D model (docs/sources.md).
 struct SphereContactParameters {
   double stiffness = 1.0e6;          ///< E, plane-strain modulus [N/m²]
   double dissipation = 2.0;          ///< c [s/m]

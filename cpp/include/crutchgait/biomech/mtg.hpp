@@ -210,7 +210,8 @@ MtgTorque<S> mtgTorque(const MtgPair& pair, const S& a_positive, const S& a_nega
 // ---- activation dynamics ----
 
 /// ȧ = (u − a)/τ(u, a), τ = τ_deact + (τ_act − τ_deact)·H(u − a), H a tanh step of half-width
-/// switch_width (activation units). Defaults: RBDL's MTG example, 50 ms / 50 ms (literature.md §1.8).
+/// switch_width (activation units). Defaults: 50 ms / 50 ms, as in RBDL's torque-muscle example model
+/// (docs/sources.md).
 struct ActivationDynamics {
   double activation_time = 0.05;    ///< s
   double deactivation_time = 0.05;  ///< s

@@ -9,7 +9,8 @@
 namespace crutchgait::biomech {
 
 /// τ_lim(q) = K1·exp(K2·(q − θ_upper)) + K3·exp(K4·(q − θ_lower)). The K1/K2 term resists motion past the
-/// upper limit (K1 < 0, K2 > 0), the K3/K4 term past the lower one (K3 > 0, K4 < 0): literature.md §1.7(a).
+/// upper limit (K1 < 0, K2 > 0), the K3/K4 term past the lower one (K3 > 0, K4 < 0), as in Falisse et al.
+/// 2019 after Anderson & Pandy 2001 (docs/sources.md).
 struct PassiveLimitParameters {
   double k1 = 0.0;           ///< N·m
   double k2 = 0.0;           ///< 1/rad
