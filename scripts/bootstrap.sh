@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Install everything crutchgait needs on Debian 12 (idempotent), build it, then run one job:
 #   bash scripts/bootstrap.sh demo   # the main job: a default simulation with its plots
-#   bash scripts/bootstrap.sh test   # all tests: ctest (C++) and pytest (Python)
+#   bash scripts/bootstrap.sh test   # all tests: lint, ctest, pytest, then ctest under ASan + UBSan
 #   bash scripts/bootstrap.sh bench  # benchmarks (heavy, not part of the tests)
 #   bash scripts/bootstrap.sh build  # install and build only
 set -euo pipefail
@@ -39,6 +39,11 @@ if [ ! -f "$stamp" ] || [ "$root/scripts/requirements.txt" -nt "$stamp" ]; then
   touch "$stamp"
 fi
 
+if [ "$job" = test ]; then
+  echo "== lint (scripts/lint.sh)"
+  bash "$root/scripts/lint.sh"
+fi
+
 # One persistent build tree serves pip (the Python module, the CLI) and ctest (the C++ tests).
 build_dir="$root/build/pip"
 echo "== building crutchgait (build tree: $build_dir)"
@@ -57,7 +62,8 @@ case "$job" in
     echo "== C++ tests (ctest)"
     ctest --test-dir "$build_dir" --output-on-failure -j 2
     echo "== Python tests (pytest)"
-    cd "$root" && "$py" -m pytest -q "$@"
+    (cd "$root" && "$py" -m pytest -q "$@")
+    bash "$root/scripts/sanitized_tests.sh"
     ;;
   bench)
     if [ -f "$root/scripts/requirements-bench.txt" ]; then
