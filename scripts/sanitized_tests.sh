@@ -3,7 +3,7 @@
 # build tree build/asan (CRUTCHGAIT_SANITIZE=ON, no Python module, no benchmarks). Any finding fails the
 # test that made it. Run by `bash scripts/bootstrap.sh test`, or alone once the environment exists:
 #   bash scripts/sanitized_tests.sh [ctest arguments]   # e.g. -R test_contact
-# Leaks inside third-party libraries are suppressed in scripts/lsan_suppressions.txt (each entry explained).
+# No leak is suppressed: the whole suite, Ipopt/MUMPS and cppad_lib included, runs without a leak report.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 venv="$root/.venv"
@@ -23,6 +23,5 @@ cmake --build "$build_dir" -j "$jobs"
 # and go on); print_stacktrace gives UBSan's findings their stack, as ASan's always have.
 export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:check_initialization_order=1:strict_init_order=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
-export LSAN_OPTIONS="suppressions=$root/scripts/lsan_suppressions.txt:print_suppressions=0"
 echo "== C++ tests under ASan + UBSan (ctest)"
 ctest --test-dir "$build_dir" --output-on-failure -j "$jobs" "$@"
