@@ -1,6 +1,6 @@
-// MTG activation dynamics: activations become states driven by excitations through
-// da/dt = (u - a)(c1 u + c2). A real gait solve converges with them, and its activations are what
-// integrating that law from the solved start under the solved excitations gives.
+// MTG activation dynamics: activations become states driven by excitations through the first-order law
+// biomech::activationRate. A real gait solve converges with them, and its activations are what integrating
+// that law from the solved start under the solved excitations gives.
 #include <doctest/doctest.h>
 
 #include "crutchgait/gait/actuation/mtg.hpp"
@@ -18,7 +18,7 @@ double integrateActivation(const nlp::PhaseSolution& p, int excitation, double a
   const double h = (t1 - t0) / steps;
   auto rate = [&](double t, double act) {
     const double u = p.controlAt(t)[excitation];
-    return (u - act) * (gait::kActivationRateGain * u + gait::kActivationRateFloor);
+    return biomech::activationRate<double>(biomech::ActivationDynamics{}, u, act);
   };
   double t = t0;
   for (int k = 0; k < steps; ++k, t += h) {

@@ -279,9 +279,9 @@ ocp::Guess solutionGuess(const GaitProblem& g, const std::string& file) {
 }
 
 CycleMotion motionFileMotion(const GaitProblem& g, const std::string& path) {
-  // A recorded motion (e.g. normal gait) preprocessed toward crutch gait as in the reference framework: its
-  // legs, pelvis and trunk over one cycle, the arms placed on the crutches by inverse kinematics (parametric
-  // guess), and the load shared with the crutches by the static split.
+  // A recorded motion (e.g. normal gait) preprocessed toward crutch gait as in the earlier MATLAB/GPOPS-II
+  // formulation (docs/sources.md): its legs, pelvis and trunk over one cycle, the arms placed on the crutches
+  // by inverse kinematics (parametric guess), and the load shared with the crutches by the static split.
   const io::StorageTable table = io::readStorageFile(path);
   CycleMotion motion = parametricMotion(g);
   const multibody::Model& m = *g.model;

@@ -139,7 +139,11 @@ Field stringField(std::string path, Access ref, std::vector<std::string> choices
 template <class E, class Access>
 Field choiceField(std::string path, Access ref, std::string doc) {
   const std::string expected = "one of " + joined(gait::choiceNames<E>());
-  for (const gait::Choice<E>& c : gait::choicesOf<E>()) doc += "\n- `" + c.name + "`: " + c.doc;
+  for (size_t k = 0; k < gait::choicesOf<E>().size(); ++k) {
+    const gait::Choice<E>& c = gait::choicesOf<E>()[k];
+    doc += (k ? "; " : " ") + c.name + ": " + c.doc;
+  }
+  doc += ".";
   return {path,
           "choice",
           expected,

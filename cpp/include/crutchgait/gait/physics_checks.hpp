@@ -20,7 +20,7 @@ struct PhysicsCheck {
   bool passed() const { return value <= limit; }
 };
 
-/// Tolerances of the checks (defaults: the 1 % of body weight for the force balance).
+/// Tolerances of the checks (defaults: the force balance within 1 % of body weight; docs/gait.md).
 struct PhysicsTolerances {
   double force_balance_bw = 0.01;       ///< mean vertical / horizontal GRF imbalance [body weights]
   double crutch_off_axis = 1e-6;        ///< |f x axis| / (1 N + |f|)

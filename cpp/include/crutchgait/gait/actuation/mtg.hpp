@@ -1,8 +1,8 @@
 // Muscle torque generators: an agonist/antagonist pair per actuated coordinate (biomech/mtg.hpp), driven
 // by activations in [0, 1]. Activations are controls, or, with activation dynamics, states driven by
-// excitations u in [0, 1] through da/dt = (u - a)(c1 u + c2) (He, Levine & Loeb 1991, as in van den
-// Bogert's gait2d: c1 = 3.3 /s, c2 = 16.7 /s, i.e. time constants of 50 ms for activation, 60 ms for
-// deactivation). Accelerations are controls.
+// excitations u in [0, 1] through the first-order law biomech::activationRate (time constants of 50 ms for
+// activation and deactivation, as in RBDL's torque-muscle example model; docs/actuation.md).
+// Accelerations are controls.
 #pragma once
 
 #include "crutchgait/gait/actuation/actuation_setup.hpp"
@@ -11,9 +11,6 @@
 namespace crutchgait::gait {
 
 struct GaitConfig;
-
-inline constexpr double kActivationRateGain = 3.3;   // c1 [1/s]
-inline constexpr double kActivationRateFloor = 16.7;  // c2 [1/s]
 
 class MtgActuation {
  public:
@@ -31,10 +28,8 @@ class MtgActuation {
   void derivatives(const ocp::Vector<S>& x, const ocp::Vector<S>& u, ocp::Vector<S>& xdot) const {
     xdot.segment(s_.nq(), s_.nq()) = u.segment(0, s_.nq());
     if (!s_.activation_dynamics) return;
-    for (int k = 0; k < 2 * s_.na(); ++k) {
-      const S a = x[2 * s_.nq() + k], e = u[s_.nq() + k];
-      xdot[2 * s_.nq() + k] = (e - a) * (kActivationRateGain * e + kActivationRateFloor);
-    }
+    for (int k = 0; k < 2 * s_.na(); ++k)
+      xdot[2 * s_.nq() + k] = biomech::activationRate<S>(activation_law_, u[s_.nq() + k], x[2 * s_.nq() + k]);
   }
   template <class S>
   ocp::Vector<S> accelerations(const ocp::Vector<S>& /*x*/, const ocp::Vector<S>& u) const {
@@ -74,6 +69,7 @@ class MtgActuation {
     return s_.activation_dynamics ? x[2 * s_.nq() + j] : u[s_.nq() + j];
   }
   ActuationSetup s_;
+  biomech::ActivationDynamics activation_law_;
 };
 
 /// The MTG pairs of a configuration's actuated coordinates: the configured set first, then the whole-body
