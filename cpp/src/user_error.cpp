@@ -22,9 +22,10 @@ UserError::UserError(std::string file, std::string key, std::string value, std::
       expected_(std::move(expected)) {}
 
 UserError::UserError(std::string file, std::string key, std::string value, std::string expected)
-    : UserError(file, key, value, expected,
-                joinedMessage(file, key,
-                              (value.empty() ? std::string() : "value " + value + ": ") + "expected " + expected)) {
+    : UserError(
+          file, key, value, expected,
+          joinedMessage(file, key,
+                        (value.empty() ? std::string() : "value " + value + ": ") + "expected " + expected)) {
 }
 
 UserError UserError::problem(std::string file, std::string key, const std::string& problem) {

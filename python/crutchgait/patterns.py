@@ -21,7 +21,9 @@ class GaitPattern:
 def gait_patterns(injured_side: str = "right") -> list[GaitPattern]:
     """Every pattern the engine knows, with its contact schedule for that injured side."""
     return [
-        GaitPattern(p["name"], p["description"], {k: list(v) for k, v in p["swing"].items()}, p["bears_weight"])
+        GaitPattern(
+            p["name"], p["description"], {k: list(v) for k, v in p["swing"].items()}, p["bears_weight"]
+        )
         for p in _core.gait_patterns(injured_side)
     ]
 

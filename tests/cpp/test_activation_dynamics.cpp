@@ -51,9 +51,11 @@ TEST_CASE("MTG activation dynamics: the solve converges and activations follow t
       REQUIRE(control >= 0);
       // Over each of the first mesh intervals, from the solved activation at its start.
       for (int i = 0; i + 1 < p.mesh.intervals() && i < 10; ++i) {
-        const double t0 = p.t0 + p.mesh.breaks[i] * (p.tf - p.t0), t1 = p.t0 + p.mesh.breaks[i + 1] * (p.tf - p.t0);
+        const double t0 = p.t0 + p.mesh.breaks[i] * (p.tf - p.t0),
+                     t1 = p.t0 + p.mesh.breaks[i + 1] * (p.tf - p.t0);
         const double start = p.stateAt(t0)[state];
-        CHECK(integrateActivation(p, control, start, t0, t1) == doctest::Approx(p.stateAt(t1)[state]).epsilon(2e-3));
+        CHECK(integrateActivation(p, control, start, t0, t1) ==
+              doctest::Approx(p.stateAt(t1)[state]).epsilon(2e-3));
         ++checked;
       }
     }

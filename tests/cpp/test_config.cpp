@@ -105,7 +105,8 @@ TEST_CASE("each kind of mistake gives its exact error") {
       {"[mesh]\nintervals = 3\n", "run.toml: mesh.intervals: value 3: expected an integer in [4, 2000]"},
       {"[solver]\ntolerance = 0\n", "run.toml: solver.tolerance: value 0.0: expected a number in (0.0, 1.0]"},
       {"[gait]\npattern = \"hopping\"\n",
-       "run.toml: gait.pattern: value 'hopping': expected one of 'swing-through', 'three-point', 'four-point', "
+       "run.toml: gait.pattern: value 'hopping': expected one of 'swing-through', 'three-point', "
+       "'four-point', "
        "'two-point'"},
       {"[actuation]\ntype = \"muscles\"\n",
        "run.toml: actuation.type: value 'muscles': expected one of 'torque_tau', 'torque_jerk', "

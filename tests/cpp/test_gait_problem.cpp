@@ -66,13 +66,15 @@ TEST_CASE("every schedule edge is a mesh break and the intervals add up") {
       for (double e : edges) CHECK(isBreak(mesh, e));
     }
   const auto& three_point = gait::patternOf(gait::Pattern::ThreePoint);
-  CHECK_THROWS_WITH_AS(gait::scheduleMesh(three_point.schedule(gait::Side::Right).edges(), 3, 3),
-                       "mesh.intervals: value 3: expected at least the 5 segments of the pattern's contact schedule",
-                       UserError);
+  CHECK_THROWS_WITH_AS(
+      gait::scheduleMesh(three_point.schedule(gait::Side::Right).edges(), 3, 3),
+      "mesh.intervals: value 3: expected at least the 5 segments of the pattern's contact schedule",
+      UserError);
 }
 
 TEST_CASE("every choice has one name, and names read back to their values") {
-  for (const std::string& name : patternNames()) CHECK(gait::nameOf(*gait::choiceNamed<gait::Pattern>(name)) == name);
+  for (const std::string& name : patternNames())
+    CHECK(gait::nameOf(*gait::choiceNamed<gait::Pattern>(name)) == name);
   for (const std::string& name : gait::choiceNames<gait::Actuation>())
     CHECK(gait::nameOf(*gait::choiceNamed<gait::Actuation>(name)) == name);
   CHECK(gait::choiceNames<gait::Actuation>() == std::vector<std::string>{"torque_tau", "torque_jerk", "mtg"});

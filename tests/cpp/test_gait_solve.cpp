@@ -30,8 +30,9 @@ TEST_CASE("2D swing-through, ideal torques, 20 intervals: optimal, and physicall
     gait::GaitResult broken = r;
     broken.system_weight_n += 0.05 * r.body_weight_n;  // a weight the ground does not carry
     for (auto& c : broken.contacts)
-      if (c.kind == gait::ContactKind::Crutch) c.force.col(0) += 0.2 * c.force.col(1);  // a crutch force off the axis
-    broken.joint_torques_actuator.values(3, 0) += 0.1;                 // actuators not matching ID
+      if (c.kind == gait::ContactKind::Crutch)
+        c.force.col(0) += 0.2 * c.force.col(1);         // a crutch force off the axis
+    broken.joint_torques_actuator.values(3, 0) += 0.1;  // actuators not matching ID
     std::map<std::string, bool> passed;
     for (const auto& c : gait::physicsChecks(broken)) passed[c.name] = c.passed();
     CHECK_FALSE(passed.at("vertical_grf_balance"));
@@ -46,6 +47,7 @@ TEST_CASE("2D swing-through, ideal torques, 20 intervals: optimal, and physicall
     const double peak = c.force.col(1).maxCoeff() / r.body_weight_n;
     if (c.kind == gait::ContactKind::Crutch) CHECK((peak > 0.3 && peak < 1.0));
     if (c.role == gait::ContactRole::Healthy) CHECK((peak > 0.8 && peak < 2.5));
-    if (c.role == gait::ContactRole::Injured) CHECK(peak < 0.01);  // swing-through: the injured foot never bears weight
+    if (c.role == gait::ContactRole::Injured)
+      CHECK(peak < 0.01);  // swing-through: the injured foot never bears weight
   }
 }

@@ -40,5 +40,6 @@ def test_the_contact_schedule_figure_is_written(tmp_path):
 def test_an_unknown_side_is_a_user_error():
     import pytest
 
-    with pytest.raises(crutchgait.UserError, match="injured_side: value 'middle': expected 'right' or 'left'"):
+    expected = "injured_side: value 'middle': expected 'right' or 'left'"
+    with pytest.raises(crutchgait.UserError, match=expected):
         gait_patterns("middle")

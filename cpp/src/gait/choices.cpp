@@ -31,7 +31,8 @@ const std::vector<Choice<Side>>& choicesOf<Side>() {
 template <>
 const std::vector<Choice<WeightBearingMode>>& choicesOf<WeightBearingMode>() {
   static const std::vector<Choice<WeightBearingMode>> table = {
-      {WeightBearingMode::Bounded, "bounded", "the injured foot and the crutches within the configured limits"},
+      {WeightBearingMode::Bounded, "bounded",
+       "the injured foot and the crutches within the configured limits"},
       {WeightBearingMode::Free, "free", "only wide physical bounds: the solver decides the weight bearing"}};
   return table;
 }
@@ -64,16 +65,18 @@ const std::vector<Choice<GuessType>>& choicesOf<GuessType>() {
 
 template <>
 const std::vector<Choice<ContactKind>>& choicesOf<ContactKind>() {
-  static const std::vector<Choice<ContactKind>> table = {{ContactKind::Foot, "foot", "contact spheres of a foot"},
-                                                         {ContactKind::Crutch, "crutch", "a crutch tip"}};
+  static const std::vector<Choice<ContactKind>> table = {
+      {ContactKind::Foot, "foot", "contact spheres of a foot"},
+      {ContactKind::Crutch, "crutch", "a crutch tip"}};
   return table;
 }
 
 template <>
 const std::vector<Choice<ContactRole>>& choicesOf<ContactRole>() {
-  static const std::vector<Choice<ContactRole>> table = {{ContactRole::Healthy, "healthy", "the healthy foot"},
-                                                         {ContactRole::Injured, "injured", "the injured foot"},
-                                                         {ContactRole::Crutch, "crutch", "a crutch"}};
+  static const std::vector<Choice<ContactRole>> table = {
+      {ContactRole::Healthy, "healthy", "the healthy foot"},
+      {ContactRole::Injured, "injured", "the injured foot"},
+      {ContactRole::Crutch, "crutch", "a crutch"}};
   return table;
 }
 
@@ -81,15 +84,17 @@ template <>
 const std::vector<Choice<Dimension>>& choicesOf<Dimension>() {
   static const std::vector<Choice<Dimension>> table = {
       {Dimension::D2, biomech::dimensionName(Dimension::D2), "sagittal-plane model"},
-      {Dimension::D2_5, biomech::dimensionName(Dimension::D2_5), "sagittal legs and trunk, arms that also abduct (crutches beside the body)"},
+      {Dimension::D2_5, biomech::dimensionName(Dimension::D2_5),
+       "sagittal legs and trunk, arms that also abduct (crutches beside the body)"},
       {Dimension::D3, biomech::dimensionName(Dimension::D3), "full 3D model"}};
   return table;
 }
 
 template <>
 const std::vector<Choice<Sex>>& choicesOf<Sex>() {
-  static const std::vector<Choice<Sex>> table = {{Sex::Female, "female", "de Leva's female segment parameters"},
-                                                 {Sex::Male, "male", "de Leva's male segment parameters"}};
+  static const std::vector<Choice<Sex>> table = {
+      {Sex::Female, "female", "de Leva's female segment parameters"},
+      {Sex::Male, "male", "de Leva's male segment parameters"}};
   return table;
 }
 

@@ -31,8 +31,8 @@ PathConstraintGroup dynamicsGroup(const GaitProblem& g) {
 PathConstraintGroup residualGroup(const GaitProblem& g) {
   PathConstraintGroup group;
   for (int i : g.root)
-    group.rows.push_back(
-        {"residual_" + g.model->coordinates()[i].name, Bounds::fixed(0.0), std::max(g.residualBound(i), 1.0)});
+    group.rows.push_back({"residual_" + g.model->coordinates()[i].name, Bounds::fixed(0.0),
+                          std::max(g.residualBound(i), 1.0)});
   const GaitProblem* gp = &g;
   group.evaluate = [gp](const NodeContext& n, OutputSlice& out) {
     for (int k = 0; k < out.size(); ++k) out[k] = n.tau_id[gp->root[k]] - n.u()[gp->layout.residual + k];
@@ -85,7 +85,8 @@ std::vector<int> constrainedSpheres(const GaitProblem& g) {
     if (mirrored_crutches && c.limb == Limb::LeftCrutch) continue;
     const bool duplicate = g.sagittal && std::any_of(kept.begin(), kept.end(), [&](int other) {
                              const Contact& oc = g.contacts.contacts[owner[other]];
-                             const ContactSphere& o = oc.spheres[other - g.contacts.firstSphere(owner[other])];
+                             const ContactSphere& o =
+                                 oc.spheres[other - g.contacts.firstSphere(owner[other])];
                              return o.body == s.body && o.radius == s.radius &&
                                     (o.location - s.location).template head<2>().norm() < 1e-9;
                            });
@@ -142,7 +143,8 @@ PathConstraintGroup tipSlipGroup(const GaitProblem& g, const std::vector<int>& s
   const GaitProblem* gp = &g;
   group.bounds_at = [gp, limbs](double s, PathBoundsSlice& b) {
     for (size_t k = 0; k < limbs.size(); ++k)
-      if (!gp->schedule.inSwing(limbs[k], s)) b.lower[static_cast<int>(k)] = b.upper[static_cast<int>(k)] = 0.0;
+      if (!gp->schedule.inSwing(limbs[k], s))
+        b.lower[static_cast<int>(k)] = b.upper[static_cast<int>(k)] = 0.0;
   };
   return group;
 }

@@ -118,7 +118,8 @@ CycleMotion parametricMotion(const GaitProblem& g) {
       const bool crutch = c.kind == ContactKind::Crutch;
       const std::string s_ = suffix(c.side);
       const auto [x, lift] = groupTravel(swing, s, stride, 0.0);
-      const double height_offset = lift * (crutch ? kCrutchLift : kFootLift) - penetrationForLoad(c, split[ci]);
+      const double height_offset =
+          lift * (crutch ? kCrutchLift : kFootLift) - penetrationForLoad(c, split[ci]);
       const int anchor = crutch ? -1 : m.pointIndex("ankle_centre" + s_);
       for (const ContactSphere& sphere : c.spheres) {
         // Feet: every sphere at its place under a flat foot whose ankle is at x; crutches: the tip at x.
@@ -201,7 +202,8 @@ ocp::Guess guessFromMotion(const GaitProblem& g, const CycleMotion& motion) {
     const Eigen::VectorXd tau =
         multibody::inverseDynamics<double>(m, data, q, v, t.qdd.row(k).transpose(), contact.external);
     for (int a = 0; a < na; ++a)
-      t.tau(k, a) = std::clamp(tau[g.actuated[a]], -g.config.actuation.max_torque, g.config.actuation.max_torque);
+      t.tau(k, a) =
+          std::clamp(tau[g.actuated[a]], -g.config.actuation.max_torque, g.config.actuation.max_torque);
     for (int r = 0; r < nr; ++r) residual(k, r) = tau[g.root[r]];
   }
   const Eigen::MatrixXd grf_rate = cyclicDerivative(grf, g.duration, Eigen::RowVectorXd::Zero(nc));
@@ -297,8 +299,7 @@ CycleMotion motionFileMotion(const GaitProblem& g, const std::string& path) {
     for (int k = 0; k < motion.s.size(); ++k)
       motion.q(k, i) = scale * interpolate(table, c, t0 + motion.s[k] * (t1 - t0));
   }
-  if (used.empty())
-    throw UserError(path, "guess.file", "", "a column named after a coordinate of the model");
+  if (used.empty()) throw UserError(path, "guess.file", "", "a column named after a coordinate of the model");
   // The motion's own forward travel is replaced by this configuration's stride.
   const int tx = m.coordinateIndex("pelvis_tx");
   for (int k = 0; k < motion.s.size(); ++k) motion.q(k, tx) = g.config.gait.stride * motion.s[k];

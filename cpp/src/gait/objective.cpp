@@ -61,7 +61,8 @@ AD footSlip(const GaitProblem& g, const NodeContext& n) {
     for (size_t k = 0; k < g.contacts.contacts[c].spheres.size(); ++k, ++sphere) {
       if (g.contacts.contacts[c].kind != ContactKind::Foot) continue;
       const auto& v = n.contact.contact_point_velocity[sphere];
-      creep += n.contact.external[sphere].force.y() / g.body_weight * (v.x() * v.x() + v.z() * v.z()) / (v_t * v_t);
+      creep += n.contact.external[sphere].force.y() / g.body_weight * (v.x() * v.x() + v.z() * v.z()) /
+               (v_t * v_t);
     }
   return creep;
 }

@@ -6,8 +6,8 @@
 #include <stdexcept>
 
 #include "crutchgait/biomech/human_model.hpp"
-#include "crutchgait/gait/guess.hpp"
 #include "crutchgait/gait/constraints.hpp"
+#include "crutchgait/gait/guess.hpp"
 #include "crutchgait/gait/objective.hpp"
 #include "crutchgait/io/model_file.hpp"
 #include "crutchgait/multibody.hpp"
@@ -118,7 +118,8 @@ void declareVariables(GaitProblem& g, ocp::Phase& phase) {
     declare.state(c.name + "_fy", {-0.05 * g.body_weight, verticalForceLimit(g, c)}, g.body_weight);
   std::visit([&](const auto& a) { a.declareControls(declare); }, g.actuation);
   for (const Contact& c : g.contacts.contacts)
-    declare.control(c.name + "_fy_rate", {-200.0 * g.body_weight, 200.0 * g.body_weight}, 10.0 * g.body_weight);
+    declare.control(c.name + "_fy_rate", {-200.0 * g.body_weight, 200.0 * g.body_weight},
+                    10.0 * g.body_weight);
   for (const auto& [first, axis] : {std::pair{g.layout.grf_x, "_fx"}, std::pair{g.layout.grf_z, "_fz"}})
     if (first)
       for (const Contact& c : g.contacts.contacts)
@@ -238,8 +239,9 @@ void GaitProblem::addPathGroup(PathConstraintGroup group) {
 }
 
 double GaitProblem::residualBound(int coordinate) const {
-  return model->coordinates()[coordinate].type == MotionType::Translation ? config.actuation.residual_force_bound
-                                                                          : config.actuation.residual_moment_bound;
+  return model->coordinates()[coordinate].type == MotionType::Translation
+             ? config.actuation.residual_force_bound
+             : config.actuation.residual_moment_bound;
 }
 
 std::string resolveConfigPath(const std::string& file, const std::string& base_dir) {
@@ -269,8 +271,9 @@ transcription::Mesh scheduleMesh(const std::vector<double>& schedule_edges, int 
   edges.push_back(1.0);
   const int segments = static_cast<int>(edges.size()) - 1;
   if (intervals < segments)
-    throw UserError("", "mesh.intervals", std::to_string(intervals),
-                    "at least the " + std::to_string(segments) + " segments of the pattern's contact schedule");
+    throw UserError(
+        "", "mesh.intervals", std::to_string(intervals),
+        "at least the " + std::to_string(segments) + " segments of the pattern's contact schedule");
   // Largest-remainder apportionment of the intervals to the segments, at least one each.
   std::vector<int> count(segments, 1);
   int left = intervals - segments;
@@ -326,8 +329,8 @@ std::unique_ptr<GaitProblem> buildGaitProblem(const GaitConfig& config, const st
   ocp::Phase& phase = g.ocp.addPhase("cycle");
   phase.setInitialTime(Bounds::fixed(0.0));
   phase.setFinalTime(Bounds::fixed(g.duration));
-  g.layout = std::visit(
-      [&](const auto& a) { return layoutFor(g, a.stateCount(), a.controlCount()); }, g.actuation);
+  g.layout =
+      std::visit([&](const auto& a) { return layoutFor(g, a.stateCount(), a.controlCount()); }, g.actuation);
   declareVariables(g, phase);
   addDynamics(g, phase);
   addGenericConstraints(g);
@@ -336,7 +339,8 @@ std::unique_ptr<GaitProblem> buildGaitProblem(const GaitConfig& config, const st
   declareObjective(g, phase);
   addNodeFunction(g, phase);
   addNodeBounds(g, phase);
-  g.mesh = scheduleMesh(g.schedule.edges(g.pattern->meshWindows()), config.mesh.intervals, config.mesh.degree);
+  g.mesh =
+      scheduleMesh(g.schedule.edges(g.pattern->meshWindows()), config.mesh.intervals, config.mesh.degree);
   g.guess = initialGuess(g, base_dir);
   return owned;
 }

@@ -92,8 +92,8 @@ GaitResult gaitResultFrom(const GaitProblem& g, const nlp::OcpResult& ocp) {
   r.residuals = series(root, n);
   std::visit([&](const auto& a) { a.prepareResult(r, n); }, g.actuation);
   for (const Contact& c : g.contacts.contacts)
-    r.contacts.push_back({c.name, c.kind, c.side, c.role, Eigen::MatrixXd::Zero(n, 3), Eigen::MatrixXd::Zero(n, 3),
-                          Eigen::MatrixXd::Zero(n, 3)});
+    r.contacts.push_back({c.name, c.kind, c.side, c.role, Eigen::MatrixXd::Zero(n, 3),
+                          Eigen::MatrixXd::Zero(n, 3), Eigen::MatrixXd::Zero(n, 3)});
 
   multibody::Data<double> data(m);
   ContactState<double> contact;
@@ -101,8 +101,8 @@ GaitResult gaitResultFrom(const GaitProblem& g, const nlp::OcpResult& ocp) {
     const Eigen::VectorXd x = p.states.row(k).transpose();
     const Eigen::VectorXd uk = u.row(k).transpose();
     const Eigen::VectorXd q = x.segment(l.q, l.nq), qd = x.segment(l.qd, l.nq);
-    const Eigen::VectorXd qdd = std::visit([&](const auto& a) { return Eigen::VectorXd(a.accelerations(x, uk)); },
-                                           g.actuation);
+    const Eigen::VectorXd qdd =
+        std::visit([&](const auto& a) { return Eigen::VectorXd(a.accelerations(x, uk)); }, g.actuation);
     multibody::forwardKinematics<double>(m, data, q, qd, Eigen::VectorXd::Zero(l.nq));
     evaluateContacts(m, data, g.contacts, contact);
     const Eigen::VectorXd tau = multibody::inverseDynamics<double>(m, data, q, qd, qdd, contact.external);

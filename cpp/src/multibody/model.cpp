@@ -18,7 +18,9 @@ std::string fmt(double v) {
   return s.str();
 }
 
-void fail(const std::string& message) { throw ModelError(message); }
+void fail(const std::string& message) {
+  throw ModelError(message);
+}
 
 void validateInertia(const BodySpec& body) {
   const std::string where = "body '" + body.name + "': ";
@@ -89,7 +91,8 @@ void Model::validate() const {
     const std::string where = "joint '" + j.name + "': ";
     if (j.name.empty()) fail("a joint has an empty name");
     if (!joints.insert(j.name).second) fail(where + "duplicate joint name");
-    if (j.parent != "ground" && !bodies.count(j.parent)) fail(where + "unknown parent body '" + j.parent + "'");
+    if (j.parent != "ground" && !bodies.count(j.parent))
+      fail(where + "unknown parent body '" + j.parent + "'");
     if (!bodies.count(j.child)) fail(where + "unknown child body '" + j.child + "'");
     if (j.child == j.parent) fail(where + "a body cannot be its own parent");
     if (!parent_of.emplace(j.child, j.parent).second)
@@ -110,7 +113,8 @@ void Model::validate() const {
       if (!(std::isfinite(s.lower) && std::isfinite(s.upper) && std::isfinite(s.default_value)))
         fail(at + "coordinate '" + s.coordinate + "': range and default must be finite");
       if (s.lower > s.upper)
-        fail(at + "coordinate '" + s.coordinate + "': range lower " + fmt(s.lower) + " > upper " + fmt(s.upper));
+        fail(at + "coordinate '" + s.coordinate + "': range lower " + fmt(s.lower) + " > upper " +
+             fmt(s.upper));
       if (s.default_value < s.lower || s.default_value > s.upper)
         fail(at + "coordinate '" + s.coordinate + "': default " + fmt(s.default_value) + " outside range [" +
              fmt(s.lower) + ", " + fmt(s.upper) + "]");
@@ -179,8 +183,8 @@ void Model::compile() {
         link.type = s.type;
         link.axis = axis;
         link.coordinate = nq();
-        coordinates_.push_back(Coordinate{s.coordinate, s.type, s.default_value, s.lower, s.upper,
-                                          static_cast<int>(ji)});
+        coordinates_.push_back(
+            Coordinate{s.coordinate, s.type, s.default_value, s.lower, s.upper, static_cast<int>(ji)});
         links_.push_back(link);
         last = numLinks() - 1;
         r.setIdentity();
@@ -242,7 +246,8 @@ int Model::jointIndex(const std::string& name) const {
 }
 
 bool Model::hasBody(const std::string& name) const {
-  return std::any_of(spec_.bodies.begin(), spec_.bodies.end(), [&](const BodySpec& b) { return b.name == name; });
+  return std::any_of(spec_.bodies.begin(), spec_.bodies.end(),
+                     [&](const BodySpec& b) { return b.name == name; });
 }
 
 bool Model::hasCoordinate(const std::string& name) const {

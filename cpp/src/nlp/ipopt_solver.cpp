@@ -1,7 +1,6 @@
 #include "crutchgait/nlp/ipopt_solver.hpp"
 
 #include <IpoptConfig.h>
-
 #include <dlfcn.h>
 
 #include <IpIpoptApplication.hpp>
@@ -289,7 +288,9 @@ std::string loadError(const char* name) {
 
 }  // namespace
 
-std::string ipoptVersion() { return IPOPT_VERSION; }
+std::string ipoptVersion() {
+  return IPOPT_VERSION;
+}
 
 std::string statusName(SolveStatus status) {
   switch (status) {

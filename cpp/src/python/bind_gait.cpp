@@ -9,9 +9,9 @@
 #include "bindings.hpp"
 #include "crutchgait/gait/pattern.hpp"
 #include "crutchgait/gait/solve.hpp"
-#include "crutchgait/user_error.hpp"
 #include "crutchgait/run/config_file.hpp"
 #include "crutchgait/run/result_folder.hpp"
+#include "crutchgait/user_error.hpp"
 
 namespace py = pybind11;
 

@@ -246,8 +246,7 @@ const std::vector<Field>& fields() {
             "model.file", [](auto& c) -> auto& { return c.model.file; }, {},
             "A full model file (TOML) to use instead of a subject; relative to this file."),
         choiceField<gait::Dimension>(
-            "model.dimension", [](auto& c) -> auto& { return c.model.dimension; },
-            "Model variant."),
+            "model.dimension", [](auto& c) -> auto& { return c.model.dimension; }, "Model variant."),
         numberField(
             "model.crutch_length", [](auto& c) -> auto& { return c.model.crutch_length; }, 0.0, 1.5, false,
             "Crutch handgrip-to-tip length [m]; 0 = default from body height."),
@@ -255,8 +254,7 @@ const std::vector<Field>& fields() {
             "model.crutch_mass", [](auto& c) -> auto& { return c.model.crutch_mass; }, 0.0, 5.0, true,
             "Mass of one crutch [kg]."),
         choiceField<gait::Pattern>(
-            "gait.pattern", [](auto& c) -> auto& { return c.gait.pattern; },
-            "Crutch gait pattern."),
+            "gait.pattern", [](auto& c) -> auto& { return c.gait.pattern; }, "Crutch gait pattern."),
         choiceField<gait::Side>(
             "gait.injured_side", [](auto& c) -> auto& { return c.gait.injured_side; },
             "Side of the injured (non- or partially weight-bearing) leg."),
@@ -294,7 +292,7 @@ const std::vector<Field>& fields() {
             "Bound of ideal joint torques [N m]."),
         weaknessField(),
         choiceField<gait::WeightBearingMode>(
-            "weight_bearing.mode", [](auto& c) -> auto& { return c.weight_bearing.mode; }, 
+            "weight_bearing.mode", [](auto& c) -> auto& { return c.weight_bearing.mode; },
             "Weight bearing of the injured foot and the crutches."),
         numberField(
             "weight_bearing.injured_foot_max",
@@ -359,8 +357,7 @@ const std::vector<Field>& fields() {
             "Weight of the foot spheres' slip speed^2, each weighted by its vertical force in body weights "
             "(against stance creep of the smooth friction law)."),
         choiceField<gait::GuessType>(
-            "guess.type", [](auto& c) -> auto& { return c.guess.type; },
-            "Initial guess of the solve."),
+            "guess.type", [](auto& c) -> auto& { return c.guess.type; }, "Initial guess of the solve."),
         stringField(
             "guess.file", [](auto& c) -> auto& { return c.guess.file; }, {},
             "Result folder or result.json (solution), or motion file (motion); relative to this file."),
@@ -461,7 +458,8 @@ double supportCapacity(const GaitConfig& c) {
     const double s = k / 200.0;
     if (!schedule.inSwing(healthy, s)) continue;
     double capacity = 0.0;
-    if (schedule.bearsWeight(injured) && !schedule.inSwing(injured, s)) capacity += c.weight_bearing.injured_foot_max;
+    if (schedule.bearsWeight(injured) && !schedule.inSwing(injured, s))
+      capacity += c.weight_bearing.injured_foot_max;
     for (gait::Limb crutch : {gait::Limb::RightCrutch, gait::Limb::LeftCrutch})
       if (!schedule.inSwing(crutch, s)) capacity += c.weight_bearing.crutch_max;
     least = std::min(least, capacity);
@@ -509,9 +507,11 @@ void validateConfig(const GaitConfig& c, const std::string& file) {
               " is above weight_bearing.injured_foot_max = " + number(w.injured_foot_max));
     const double capacity = supportCapacity(c);
     check(capacity >= 1.0, file, "weight_bearing",
-          "the contacts in stance can carry only " + number(capacity) + " body weights while the healthy foot "
-              "swings in " + gait::nameOf(c.gait.pattern) + " gait (injured_foot_max = " +
-              number(w.injured_foot_max) + ", crutch_max = " + number(w.crutch_max) + "; need >= 1)");
+          "the contacts in stance can carry only " + number(capacity) +
+              " body weights while the healthy foot "
+              "swings in " +
+              gait::nameOf(c.gait.pattern) + " gait (injured_foot_max = " + number(w.injured_foot_max) +
+              ", crutch_max = " + number(w.crutch_max) + "; need >= 1)");
   }
   if (c.guess.type == gait::GuessType::Parametric)
     check(c.guess.file.empty(), file, "guess.file",

@@ -289,7 +289,8 @@ std::string contactBody(const gait::ContactTrajectory& c, const multibody::Model
   const std::string body = crutch ? "crutch" + s : "calcn" + s;
   if (model.hasBody(body)) return body;
   throw std::invalid_argument("writeResultFolder: contact '" + c.name + "' (kind '" + gait::nameOf(c.kind) +
-                              "', side '" + gait::nameOf(c.side) + "'): no body found to apply it to (looked for point '" + point +
+                              "', side '" + gait::nameOf(c.side) +
+                              "'): no body found to apply it to (looked for point '" + point +
                               "' and body '" + body + "')");
 }
 

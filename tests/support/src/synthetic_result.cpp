@@ -62,8 +62,10 @@ std::vector<ContactSite> contactSites(const Model& model, gait::Side injured_sid
   std::vector<ContactSite> sites;
   for (const gait::Side side : {gait::Side::Right, gait::Side::Left}) {
     const std::string s = std::string(gait::suffix(side)).substr(1);
-    ContactSite foot{"foot_" + s, gait::ContactKind::Foot, side,
-                     side == injured_side ? gait::ContactRole::Injured : gait::ContactRole::Healthy, {}, 0};
+    ContactSite foot{
+        "foot_" + s, gait::ContactKind::Foot,
+        side,        side == injured_side ? gait::ContactRole::Injured : gait::ContactRole::Healthy,
+        {},          0};
     for (const std::string p : {"heel_", "toe_"}) foot.points.push_back(model.pointIndex(p + s));
     foot.body = model.bodyIndex("calcn_" + s);
     ContactSite crutch{"crutch_" + s,

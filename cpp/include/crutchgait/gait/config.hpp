@@ -18,26 +18,26 @@ struct ModelConfig {
   Sex sex = Sex::Female;                      ///< custom subject
   std::string file;                           ///< a full model file instead of a subject
   Dimension dimension = Dimension::D2;
-  double crutch_length = 0.0;                 ///< handgrip to tip, m; 0 = default from height
-  double crutch_mass = 0.5;                   ///< kg
+  double crutch_length = 0.0;  ///< handgrip to tip, m; 0 = default from height
+  double crutch_mass = 0.5;    ///< kg
 };
 
 struct GaitPatternConfig {
   Pattern pattern = Pattern::SwingThrough;
   Side injured_side = Side::Right;
-  double stride = 1.0;                    ///< m
-  double speed = 0.6;                     ///< m/s
+  double stride = 1.0;                          ///< m
+  double speed = 0.6;                           ///< m/s
   Periodicity periodicity = Periodicity::Full;  ///< full: all states but the forward translation
   double relaxed_tolerance_deg = 10.0;
 };
 
 struct ActuationConfig {
   Actuation type = Actuation::TorqueTau;
-  std::string mtg_set = "default";  ///< an MTG parameter set in models/mtg; default: by the subject's sex
-  bool activation_dynamics = false;  ///< mtg: activations as states driven by excitations
-  double residual_force_bound = 5.0;       ///< N, pelvis translations
-  double residual_moment_bound = 5.0;      ///< N m, pelvis rotations
-  double max_torque = 300.0;               ///< N m, bound of ideal joint torques
+  std::string mtg_set = "default";     ///< an MTG parameter set in models/mtg; default: by the subject's sex
+  bool activation_dynamics = false;    ///< mtg: activations as states driven by excitations
+  double residual_force_bound = 5.0;   ///< N, pelvis translations
+  double residual_moment_bound = 5.0;  ///< N m, pelvis rotations
+  double max_torque = 300.0;           ///< N m, bound of ideal joint torques
   std::map<std::string, double> weakness;  ///< MTG generator name -> scale of its maximum torque
 };
 
@@ -50,9 +50,9 @@ struct WeightBearingConfig {
 
 struct ContactConfig {
   GrfFormulation grf = GrfFormulation::Model;
-  double foot_stiffness = 1.0e6;  ///< N/m^2, Hunt-Crossley plane-strain modulus
-  double foot_dissipation = 2.0;  ///< s/m
-  double foot_friction = 0.8;     ///< dynamic friction coefficient
+  double foot_stiffness = 1.0e6;           ///< N/m^2, Hunt-Crossley plane-strain modulus
+  double foot_dissipation = 2.0;           ///< s/m
+  double foot_friction = 0.8;              ///< dynamic friction coefficient
   double foot_friction_transition = 0.07;  ///< m/s, slip speed where friction saturates
   double crutch_stiffness = 45000.0;       ///< N/m^1.5
   double crutch_damping = 50000.0;         ///< N s/m^2.5

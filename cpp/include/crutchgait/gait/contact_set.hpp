@@ -77,7 +77,8 @@ void evaluateContacts(const multibody::Model& model, const multibody::Data<S>& d
       const int link = model.bodyFrames()[sphere.body].link;
       motion.angular_velocity = data.world_rotation[link] * data.omega[link];
       motion.radius = sphere.radius;
-      if (contact.law->usesAxis()) motion.axis_point = multibody::pointPosition<S>(model, data, contact.axis_point);
+      if (contact.law->usesAxis())
+        motion.axis_point = multibody::pointPosition<S>(model, data, contact.axis_point);
       const SphereLoad<S> load = contact.law->load(motion);
       multibody::ExternalForce<S> e;
       e.body = sphere.body;

@@ -27,12 +27,14 @@ class GaitPattern {
   /// Windows of the pattern's own constraints that need mesh breaks at their edges.
   virtual std::vector<Window> meshWindows() const { return {}; }
   /// The pattern's range of a coordinate, replacing the model's (e.g. the injured leg held forward).
-  virtual void coordinateBounds(const std::string& /*coordinate*/, Side /*injured*/, ocp::Bounds& /*b*/) const {}
+  virtual void coordinateBounds(const std::string& /*coordinate*/, Side /*injured*/,
+                                ocp::Bounds& /*b*/) const {}
   /// The pattern's own path constraints, node bounds and endpoint constraints, added to a problem whose
   /// variables, generic constraints and periodicity are declared.
   virtual void addConstraints(GaitProblem& /*problem*/) const {}
   /// Guess hint: the reference pose the parametric guess starts its inverse kinematics from.
-  virtual void guessPose(const multibody::Model& /*model*/, Side /*injured*/, Eigen::VectorXd& /*pose*/) const {}
+  virtual void guessPose(const multibody::Model& /*model*/, Side /*injured*/,
+                         Eigen::VectorXd& /*pose*/) const {}
   /// The weight each contact carries at normalized time s in the guess, in contact order [N]: the
   /// injured foot its share of the weight-bearing limits while in stance, the rest shared by the other
   /// contacts in stance (each crutch half as much as a foot), with smooth transfers at landing and lift-off.

@@ -27,9 +27,9 @@ namespace crutchgait::gait {
 /// u = [actuation controls, vertical GRF rates, (horizontal GRF controls), pelvis residuals].
 struct VariableLayout {
   int nq = 0;
-  int q = 0, qd = 0, grf_state = 0;     ///< states
-  int grf_rate = 0, residual = 0;       ///< controls
-  std::optional<int> grf_x, grf_z;      ///< contact.grf = "controls": x per contact, z unless planar
+  int q = 0, qd = 0, grf_state = 0;  ///< states
+  int grf_rate = 0, residual = 0;    ///< controls
+  std::optional<int> grf_x, grf_z;   ///< contact.grf = "controls": x per contact, z unless planar
   int states = 0, controls = 0;
 };
 
@@ -53,8 +53,8 @@ class GaitProblem {
   ContactSet contacts;
   ContactSchedule schedule;
   VariableLayout layout;
-  std::vector<int> actuated;  ///< coordinate indices with actuators (all but the pelvis)
-  std::vector<int> root;      ///< pelvis coordinates (residual actuators only)
+  std::vector<int> actuated;   ///< coordinate indices with actuators (all but the pelvis)
+  std::vector<int> root;       ///< pelvis coordinates (residual actuators only)
   double body_weight = 0.0;    ///< N
   double system_weight = 0.0;  ///< N, body plus crutches
   double duration = 0.0;       ///< s, stride / speed

@@ -25,7 +25,7 @@ struct TimeSeries {
 
 /// One ground contact (a foot or a crutch tip), in world coordinates (x forward, y up, z right).
 struct ContactTrajectory {
-  std::string name;        ///< e.g. "foot_r", "crutch_l" — prefix of the OpenSim external-load columns
+  std::string name;  ///< e.g. "foot_r", "crutch_l" — prefix of the OpenSim external-load columns
   ContactKind kind;
   Side side;
   ContactRole role;

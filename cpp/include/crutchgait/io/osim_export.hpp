@@ -8,7 +8,8 @@
 // between driven steps moves behind the last driven rotation (the later axes turned to match: exact) and
 // into the child offset frame, because Simbody leaves Constant rotation angles out of its velocity
 // Jacobian; locked translations between driven steps become Constant functions; locked steps before the
-// first or after the last driven step are folded into the offset frames. Coordinates carry their ranges and defaults; named points become Markers.
+// first or after the last driven step are folded into the offset frames. Coordinates carry their ranges and
+// defaults; named points become Markers.
 #pragma once
 
 #include <stdexcept>

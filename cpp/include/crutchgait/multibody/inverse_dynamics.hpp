@@ -20,8 +20,7 @@ namespace detail {
 
 /// Spatial momentum (moment about the link origin, linear) of a link with spatial velocity (w, v).
 template <class S>
-void linkMomentum(const Link& link, const Vector3<S>& w, const Vector3<S>& v, Vector3<S>& n,
-                  Vector3<S>& h) {
+void linkMomentum(const Link& link, const Vector3<S>& w, const Vector3<S>& v, Vector3<S>& n, Vector3<S>& h) {
   const Vector3<S> c = link.com.template cast<S>();
   h = S(link.mass) * (v + w.cross(c));
   n = link.inertia.template cast<S>() * w + c.cross(h);
@@ -59,8 +58,8 @@ const VectorX<S>& inverseDynamics(const Model& model, Data<S>& data, const Const
     const Link& link = model.links()[i];
     if (link.coordinate >= 0) {
       data.tau[link.coordinate] = link.type == MotionType::Rotation
-                                          ? link.axis.template cast<S>().dot(data.moment[i])
-                                          : link.axis.template cast<S>().dot(data.force[i]);
+                                      ? link.axis.template cast<S>().dot(data.moment[i])
+                                      : link.axis.template cast<S>().dot(data.force[i]);
     }
     if (link.parent >= 0) {
       const Matrix3<S>& r = data.parent_rotation[i];

@@ -97,8 +97,7 @@ Vector3<S> bodyPointVelocity(const Model& model, const Data<S>& data, int body, 
 }
 
 template <class S>
-Vector3<S> bodyPointAcceleration(const Model& model, const Data<S>& data, int body,
-                                 const Vector3<S>& point) {
+Vector3<S> bodyPointAcceleration(const Model& model, const Data<S>& data, int body, const Vector3<S>& point) {
   const BodyFrame& f = model.bodyFrames()[body];
   const int l = f.link;
   const Vector3<S> r = f.rotation.template cast<S>() * point + f.translation.template cast<S>();

@@ -41,7 +41,8 @@ Eigen::Matrix<S, 6, 1> motionSubspace(const Link& link) {
 
 /// Transform a spatial force from a link frame to its parent's frame.
 template <class S>
-Eigen::Matrix<S, 6, 1> forceToParent(const Matrix3<S>& r, const Vector3<S>& p, const Eigen::Matrix<S, 6, 1>& f) {
+Eigen::Matrix<S, 6, 1> forceToParent(const Matrix3<S>& r, const Vector3<S>& p,
+                                     const Eigen::Matrix<S, 6, 1>& f) {
   Eigen::Matrix<S, 6, 1> out;
   const Vector3<S> fp = r * f.template tail<3>();
   out.template head<3>() = r * f.template head<3>() + p.cross(fp);

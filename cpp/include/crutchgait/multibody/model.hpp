@@ -51,8 +51,8 @@ struct JointSpec {
 struct BodySpec {
   std::string name;
   double mass = 0.0;
-  Vec3 com = Vec3::Zero();          ///< in the body frame
-  Mat3 inertia = Mat3::Zero();      ///< about the centre of mass, body axes
+  Vec3 com = Vec3::Zero();      ///< in the body frame
+  Mat3 inertia = Mat3::Zero();  ///< about the centre of mass, body axes
 };
 
 /// A named body-fixed point (contact sphere centre, crutch tip, marker).
@@ -84,7 +84,7 @@ struct Coordinate {
 /// One single-DOF (or fixed) link of the compiled kinematic tree. Multi-DOF joints become chains of
 /// massless links; a body's inertia sits on the last link of its joint.
 struct Link {
-  int parent = -1;                  ///< link index, -1 = ground
+  int parent = -1;                   ///< link index, -1 = ground
   Mat3 rotation = Mat3::Identity();  ///< placement in the parent link frame before the motion
   Vec3 translation = Vec3::Zero();
   MotionType type = MotionType::Rotation;

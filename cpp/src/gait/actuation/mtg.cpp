@@ -91,9 +91,10 @@ std::string mtgPath(const std::string& name) {
 /// Body height and sex of the configured subject (the MTG sets are scaled by weight x height).
 std::pair<double, Sex> strengthSubject(const GaitConfig& config) {
   if (!config.model.file.empty())
-    throw UserError::problem("", "actuation.mtg_set",
-                             "with a model file, the MTG sets cannot be scaled: they are scaled by body height, "
-                             "which a model file does not state (use model.subject)");
+    throw UserError::problem(
+        "", "actuation.mtg_set",
+        "with a model file, the MTG sets cannot be scaled: they are scaled by body height, "
+        "which a model file does not state (use model.subject)");
   if (config.model.subject == "custom") return {config.model.height, config.model.sex};
   const biomech::Subject s = biomech::referenceSubject(config.model.subject);
   return {s.height_m, s.sex};
@@ -111,8 +112,9 @@ std::vector<biomech::MtgPair> mtgPairsFor(const GaitConfig& config, const multib
   for (const std::string& name : {first, std::string("gymnast_whole_body"), std::string("generic")}) {
     if (!sets.empty() && name == first) continue;
     if (!std::filesystem::exists(mtgPath(name)))
-      throw UserError("", "actuation.mtg_set", "'" + name + "'",
-                      "an MTG parameter set in " + io::modelsDirectory() + "/mtg (no file " + mtgPath(name) + ")");
+      throw UserError(
+          "", "actuation.mtg_set", "'" + name + "'",
+          "an MTG parameter set in " + io::modelsDirectory() + "/mtg (no file " + mtgPath(name) + ")");
     sets.push_back(biomech::loadMtgSet(mtgPath(name), scaling));
   }
   std::vector<const biomech::MtgSet*> priority;

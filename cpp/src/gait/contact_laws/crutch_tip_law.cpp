@@ -34,8 +34,8 @@ class CrutchTipLaw final : public ContactLaw {
     // Penetration from the bottom of the tip, direction along the crutch axis (tip centre -> axis point):
     // shifting the axis point by the same offset keeps the law's direction on the shaft.
     const Vector3<S> axis_point = m.axis_point + down;
-    const auto f = biomech::crutchContactForce<S>(parameters_, bottom,
-                                                  m.centre_velocity + m.angular_velocity.cross(down), axis_point);
+    const auto f = biomech::crutchContactForce<S>(
+        parameters_, bottom, m.centre_velocity + m.angular_velocity.cross(down), axis_point);
     return {f.force, bottom};
   }
   biomech::CrutchContactParameters parameters_;

@@ -24,8 +24,9 @@ class FootSphereLaw final : public ContactLaw {
       double total = 0.0;
       for (const ContactSphere& sphere : spheres) {
         const Eigen::Vector3d centre(0.0, sphere.radius - depth, 0.0);
-        total += biomech::sphereContactForce<double>(parameters_, centre, Eigen::Vector3d::Zero(), sphere.radius)
-                     .normal_force;
+        total +=
+            biomech::sphereContactForce<double>(parameters_, centre, Eigen::Vector3d::Zero(), sphere.radius)
+                .normal_force;
       }
       return total;
     };
@@ -40,8 +41,8 @@ class FootSphereLaw final : public ContactLaw {
  private:
   template <class S>
   SphereLoad<S> evaluate(const SphereMotion<S>& m) const {
-    const auto f = biomech::sphereContactForce<S>(parameters_, m.centre, m.centre_velocity, m.angular_velocity,
-                                                  m.radius);
+    const auto f = biomech::sphereContactForce<S>(parameters_, m.centre, m.centre_velocity,
+                                                  m.angular_velocity, m.radius);
     return {f.force, f.point};
   }
   biomech::SphereContactParameters parameters_;

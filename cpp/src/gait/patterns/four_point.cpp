@@ -43,7 +43,8 @@ class FourPoint final : public GaitPattern {
     addMinimumInjuredLoad(g, {kHealthyFoot});
     const WeightBearingConfig& wb = g.config.weight_bearing;
     std::array<double, 4> minimum{};
-    minimum[static_cast<int>(Limb::RightCrutch)] = minimum[static_cast<int>(Limb::LeftCrutch)] = kCrutchMinimum;
+    minimum[static_cast<int>(Limb::RightCrutch)] = minimum[static_cast<int>(Limb::LeftCrutch)] =
+        kCrutchMinimum;
     minimum[static_cast<int>(footOf(opposite(g.injuredSide())))] = kHealthyMinimum;
     if (wb.mode == WeightBearingMode::Bounded)
       minimum[static_cast<int>(footOf(g.injuredSide()))] = std::min(wb.injured_foot_min, wb.injured_foot_max);

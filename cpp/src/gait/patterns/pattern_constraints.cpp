@@ -33,7 +33,8 @@ void addMinimumStanceLoads(GaitProblem& g, const std::array<double, 4>& minimum,
     for (Limb limb : kLimbs) {
       const double share = minimum[static_cast<int>(limb)];
       const auto& windows = gp->schedule.swing(limb);
-      if (share <= 0.0 || gp->schedule.inSwing(limb, node.s) || distanceToEdge(windows, node.s) <= margin) continue;
+      if (share <= 0.0 || gp->schedule.inSwing(limb, node.s) || distanceToEdge(windows, node.s) <= margin)
+        continue;
       double& lower = b.state_lower[gp->layout.grf_state + static_cast<int>(limb)];
       lower = std::max(lower, share * gp->body_weight);
     }

@@ -23,7 +23,8 @@ const std::vector<const GaitPattern*>& registeredPatterns() {
 const GaitPattern& patternOf(Pattern id) {
   for (const GaitPattern* p : registeredPatterns())
     if (p->id() == id) return *p;
-  throw std::logic_error("patternOf: pattern value " + std::to_string(static_cast<int>(id)) + " is not registered");
+  throw std::logic_error("patternOf: pattern value " + std::to_string(static_cast<int>(id)) +
+                         " is not registered");
 }
 
 }  // namespace crutchgait::gait

@@ -39,7 +39,8 @@ class SwingThrough final : public GaitPattern {
 
   void guessPose(const multibody::Model& m, Side injured, Eigen::VectorXd& pose) const override {
     const std::string s = suffix(injured);
-    for (const auto& [joint, angle] : {std::pair{"hip_flexion", 0.35}, {"knee_angle", -1.0}, {"ankle_angle", 0.0}})
+    for (const auto& [joint, angle] :
+         {std::pair{"hip_flexion", 0.35}, {"knee_angle", -1.0}, {"ankle_angle", 0.0}})
       if (m.hasCoordinate(joint + s)) pose[m.coordinateIndex(joint + s)] = angle;
   }
 };

@@ -69,7 +69,8 @@ class ThreePoint final : public GaitPattern {
     g.ocp.addBoundaryConstraint("initial_foot_separation", {half - 0.1 * half, half + 0.1 * half},
                                 [m, healthy, injured](const auto& in) {
                                   multibody::Data<AD> data(*m);
-                                  multibody::forwardKinematics<AD>(*m, data, in.phase(0).x0.segment(0, m->nq()));
+                                  multibody::forwardKinematics<AD>(*m, data,
+                                                                   in.phase(0).x0.segment(0, m->nq()));
                                   return multibody::pointPosition<AD>(*m, data, healthy).x() -
                                          multibody::pointPosition<AD>(*m, data, injured).x();
                                 });

@@ -37,7 +37,8 @@ Eigen::VectorXd GaitPattern::staticWeightSplit(const GaitProblem& g, double s) c
   double injured_share = 0.0;
   if (injured_loaded) {
     const WeightBearingConfig& wb = g.config.weight_bearing;
-    injured_share = wb.mode == WeightBearingMode::Bounded ? 0.5 * (wb.injured_foot_min + wb.injured_foot_max) : 0.3;
+    injured_share =
+        wb.mode == WeightBearingMode::Bounded ? 0.5 * (wb.injured_foot_min + wb.injured_foot_max) : 0.3;
     injured_share *= g.body_weight / w;
     // Crutches that move on their own (four-, two-point): the injured foot's share ramps in and out like the
     // other contacts' loads.

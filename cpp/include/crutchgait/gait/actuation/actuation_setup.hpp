@@ -42,7 +42,7 @@ class VariableDeclarer {
 };
 
 /// Joint accelerations, as states (torque_jerk) or controls: "<coordinate>_accel".
-inline constexpr double kAccelerationBound = 1000.0;     // rad/s^2 or m/s^2
+inline constexpr double kAccelerationBound = 1000.0;    // rad/s^2 or m/s^2
 inline constexpr double kAccelerationMagnitude = 20.0;  // scaling
 void declareAccelerationStates(const ActuationSetup& setup, VariableDeclarer& d);
 void declareAccelerationControls(const ActuationSetup& setup, VariableDeclarer& d);
@@ -63,7 +63,8 @@ void setGuessColumn(ocp::PhaseGuess& guess, const std::string& name, const Eigen
 template <class S, class Torques>
 S squaredTorqueEffort(const Torques& torques, double scale) {
   S effort(0);
-  for (int k = 0; k < static_cast<int>(torques.size()); ++k) effort += (torques[k] / scale) * (torques[k] / scale);
+  for (int k = 0; k < static_cast<int>(torques.size()); ++k)
+    effort += (torques[k] / scale) * (torques[k] / scale);
   return effort;
 }
 

@@ -36,10 +36,11 @@ class MtgActuation {
     return u.segment(0, s_.nq());
   }
   template <class S>
-  S torque(const ocp::Vector<S>& x, const ocp::Vector<S>& u, const ocp::Vector<S>& q, const ocp::Vector<S>& qd,
-           int k) const {
+  S torque(const ocp::Vector<S>& x, const ocp::Vector<S>& u, const ocp::Vector<S>& q,
+           const ocp::Vector<S>& qd, int k) const {
     const int i = s_.actuated[k];
-    return biomech::mtgTorque<S>(s_.mtg[k], activation(x, u, k), activation(x, u, s_.na() + k), q[i], qd[i]).total;
+    return biomech::mtgTorque<S>(s_.mtg[k], activation(x, u, k), activation(x, u, s_.na() + k), q[i], qd[i])
+        .total;
   }
   /// Activations squared (without activation dynamics) or excitations squared (with).
   template <class S, class Torques>
