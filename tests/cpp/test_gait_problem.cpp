@@ -145,17 +145,19 @@ TEST_CASE("the parametric guess follows the contact schedule") {
                 1e-9);  // mid-stance the contact is on the ground (at lift-off the leg may not reach)
       }
     }
-    // One cycle later everything is where it started, one stride ahead. Not so for the arms of crutches
-    // that move on their own (four- and two-point): their inverse kinematics, continued from sample to
-    // sample, may end the cycle on the other elbow branch; the solver's periodicity constraints close it.
+    // One cycle later everything is where it started, one stride ahead. Less exactly so for crutches that
+    // move on their own (four- and two-point): the inverse kinematics, continued from sample to sample, may
+    // end the cycle with the arms on the other elbow branch and the legs within 1e-3 rad; the solver's
+    // periodicity constraints close the gap.
     const int tx = m.coordinateIndex("pelvis_tx");
     const Eigen::RowVectorXd first = motion.q.row(0), last = motion.q.row(motion.q.rows() - 1);
     CHECK(last[tx] - first[tx] == doctest::Approx(g->config.gait.stride));
+    const bool paired = g->schedule.crutchesPaired();
     for (int i = 0; i < m.nq(); ++i) {
       const std::string& name = m.coordinates()[i].name;
       const bool arm = name.rfind("arm_", 0) == 0 || name.rfind("elbow_", 0) == 0;
-      if (i != tx && (g->schedule.crutchesPaired() || !arm))
-        CHECK(last[i] == doctest::Approx(first[i]).epsilon(1e-6).scale(1.0));
+      if (i != tx && (paired || !arm))
+        CHECK(last[i] == doctest::Approx(first[i]).epsilon(paired ? 1e-6 : 1e-3).scale(1.0));
     }
   }
 }

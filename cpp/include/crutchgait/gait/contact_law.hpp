@@ -46,6 +46,18 @@ class ContactLaw {
   virtual bool usesAxis() const { return false; }
 };
 
+/// A law written once as `template <class S> SphereLoad<S> evaluate(const SphereMotion<S>&) const` in
+/// `Law`, offered through both scalar overloads of ContactLaw.
+template <class Law>
+class ContactLawOf : public ContactLaw {
+ public:
+  SphereLoad<double> load(const SphereMotion<double>& m) const final { return law().evaluate(m); }
+  SphereLoad<ADScalar> load(const SphereMotion<ADScalar>& m) const final { return law().evaluate(m); }
+
+ private:
+  const Law& law() const { return static_cast<const Law&>(*this); }
+};
+
 /// Smooth Hunt-Crossley sphere-plane contact of the feet (contact.foot_* keys).
 std::shared_ptr<const ContactLaw> footSphereLaw(const ContactConfig& config);
 /// Axial crutch-tip law, acting at the bottom of the rubber tip (contact.crutch_* keys).

@@ -10,14 +10,12 @@ namespace crutchgait::gait {
 
 namespace {
 
-class CrutchTipLaw final : public ContactLaw {
+class CrutchTipLaw final : public ContactLawOf<CrutchTipLaw> {
  public:
   explicit CrutchTipLaw(const ContactConfig& config) {
     parameters_.stiffness = config.crutch_stiffness;
     parameters_.damping = config.crutch_damping;
   }
-  SphereLoad<double> load(const SphereMotion<double>& m) const override { return evaluate(m); }
-  SphereLoad<ADScalar> load(const SphereMotion<ADScalar>& m) const override { return evaluate(m); }
   bool usesAxis() const override { return true; }
 
   /// A vertical crutch at rest: k delta^1.5 = load.
@@ -25,7 +23,6 @@ class CrutchTipLaw final : public ContactLaw {
     return std::pow(std::max(load, 0.0) / parameters_.stiffness, 2.0 / 3.0);
   }
 
- private:
   template <class S>
   SphereLoad<S> evaluate(const SphereMotion<S>& m) const {
     using multibody::Vector3;
@@ -38,6 +35,8 @@ class CrutchTipLaw final : public ContactLaw {
         parameters_, bottom, m.centre_velocity + m.angular_velocity.cross(down), axis_point);
     return {f.force, bottom};
   }
+
+ private:
   biomech::CrutchContactParameters parameters_;
 };
 

@@ -6,7 +6,7 @@ namespace crutchgait::gait {
 
 namespace {
 
-class FootSphereLaw final : public ContactLaw {
+class FootSphereLaw final : public ContactLawOf<FootSphereLaw> {
  public:
   explicit FootSphereLaw(const ContactConfig& config) {
     parameters_.stiffness = config.foot_stiffness;
@@ -15,8 +15,6 @@ class FootSphereLaw final : public ContactLaw {
     parameters_.dynamic_friction = config.foot_friction;
     parameters_.transition_velocity = config.foot_friction_transition;
   }
-  SphereLoad<double> load(const SphereMotion<double>& m) const override { return evaluate(m); }
-  SphereLoad<ADScalar> load(const SphereMotion<ADScalar>& m) const override { return evaluate(m); }
 
   /// Bisection on the law's normal force (monotonic in the depth) over [0, 5 cm].
   double penetrationForLoad(const std::vector<ContactSphere>& spheres, double load) const override {
@@ -38,13 +36,14 @@ class FootSphereLaw final : public ContactLaw {
     return 0.5 * (low + high);
   }
 
- private:
   template <class S>
   SphereLoad<S> evaluate(const SphereMotion<S>& m) const {
     const auto f = biomech::sphereContactForce<S>(parameters_, m.centre, m.centre_velocity,
                                                   m.angular_velocity, m.radius);
     return {f.force, f.point};
   }
+
+ private:
   biomech::SphereContactParameters parameters_;
 };
 

@@ -59,13 +59,26 @@ struct GuessTrajectories {
 /// Sets column `name` of a phase guess to column j of `values`.
 void setGuessColumn(ocp::PhaseGuess& guess, const std::string& name, const Eigen::MatrixXd& values, int j);
 
-/// sum_k (tau_k / scale)^2: the effort of ideal torques.
-template <class S, class Torques>
-S squaredTorqueEffort(const Torques& torques, double scale) {
-  S effort(0);
-  for (int k = 0; k < static_cast<int>(torques.size()); ++k)
-    effort += (torques[k] / scale) * (torques[k] / scale);
-  return effort;
-}
+/// What the ideal-torque models share: their setup, the effort of ideal torques and no result columns of
+/// their own.
+class IdealTorqueActuation {
+ public:
+  IdealTorqueActuation() = default;
+  explicit IdealTorqueActuation(ActuationSetup setup) : s_(std::move(setup)) {}
+  /// sum_k (tau_k / torque scale)^2.
+  template <class S, class Torques>
+  S effort(const ocp::Vector<S>& /*x*/, const ocp::Vector<S>& /*u*/, const Torques& torques) const {
+    S sum(0);
+    for (int k = 0; k < static_cast<int>(torques.size()); ++k)
+      sum += (torques[k] / s_.torque_scale) * (torques[k] / s_.torque_scale);
+    return sum;
+  }
+  void prepareResult(GaitResult&, int) const {}
+  void recordSample(int, const Eigen::VectorXd&, const Eigen::VectorXd&, const Eigen::VectorXd&,
+                    const Eigen::VectorXd&, GaitResult&) const {}
+
+ protected:
+  ActuationSetup s_;
+};
 
 }  // namespace crutchgait::gait

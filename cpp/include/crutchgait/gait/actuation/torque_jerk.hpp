@@ -7,14 +7,14 @@
 
 namespace crutchgait::gait {
 
-class TorqueJerkActuation {
+class TorqueJerkActuation : public IdealTorqueActuation {
  public:
   static Choice<Actuation> choice() {
     return {Actuation::TorqueJerk, "torque_jerk",
             "joint accelerations as states, their jerks and ideal joint torques as controls"};
   }
   TorqueJerkActuation() = default;
-  explicit TorqueJerkActuation(ActuationSetup setup) : s_(std::move(setup)) {}
+  explicit TorqueJerkActuation(ActuationSetup setup) : IdealTorqueActuation(std::move(setup)) {}
 
   int stateCount() const { return s_.nq(); }
   int controlCount() const { return s_.nq() + s_.na(); }
@@ -34,10 +34,6 @@ class TorqueJerkActuation {
            const ocp::Vector<S>& /*qd*/, int k) const {
     return u[s_.nq() + k];
   }
-  template <class S, class Torques>
-  S effort(const ocp::Vector<S>& /*x*/, const ocp::Vector<S>& /*u*/, const Torques& torques) const {
-    return squaredTorqueEffort<S>(torques, s_.torque_scale);
-  }
   /// Jerks, relative to 100 rad/s^3.
   template <class S>
   S jerk(const ocp::Vector<S>& /*x*/, const ocp::Vector<S>& u) const {
@@ -46,12 +42,6 @@ class TorqueJerkActuation {
     return sum;
   }
   void guessColumns(const GuessTrajectories& t, ocp::PhaseGuess& guess) const;
-  void prepareResult(GaitResult&, int) const {}
-  void recordSample(int, const Eigen::VectorXd&, const Eigen::VectorXd&, const Eigen::VectorXd&,
-                    const Eigen::VectorXd&, GaitResult&) const {}
-
- private:
-  ActuationSetup s_;
 };
 
 }  // namespace crutchgait::gait

@@ -7,13 +7,13 @@
 
 namespace crutchgait::gait {
 
-class TorqueTauActuation {
+class TorqueTauActuation : public IdealTorqueActuation {
  public:
   static Choice<Actuation> choice() {
     return {Actuation::TorqueTau, "torque_tau", "ideal joint torques as states, their rates as controls"};
   }
   TorqueTauActuation() = default;
-  explicit TorqueTauActuation(ActuationSetup setup) : s_(std::move(setup)) {}
+  explicit TorqueTauActuation(ActuationSetup setup) : IdealTorqueActuation(std::move(setup)) {}
 
   int stateCount() const { return s_.na(); }
   int controlCount() const { return s_.nq() + s_.na(); }
@@ -33,10 +33,6 @@ class TorqueTauActuation {
            const ocp::Vector<S>& /*qd*/, int k) const {
     return x[2 * s_.nq() + k];
   }
-  template <class S, class Torques>
-  S effort(const ocp::Vector<S>& /*x*/, const ocp::Vector<S>& /*u*/, const Torques& torques) const {
-    return squaredTorqueEffort<S>(torques, s_.torque_scale);
-  }
   /// Torque rates, relative to 10 torque scales per second.
   template <class S>
   S jerk(const ocp::Vector<S>& /*x*/, const ocp::Vector<S>& u) const {
@@ -48,12 +44,6 @@ class TorqueTauActuation {
     return sum;
   }
   void guessColumns(const GuessTrajectories& t, ocp::PhaseGuess& guess) const;
-  void prepareResult(GaitResult&, int) const {}
-  void recordSample(int, const Eigen::VectorXd&, const Eigen::VectorXd&, const Eigen::VectorXd&,
-                    const Eigen::VectorXd&, GaitResult&) const {}
-
- private:
-  ActuationSetup s_;
 };
 
 }  // namespace crutchgait::gait
