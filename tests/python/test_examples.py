@@ -14,6 +14,7 @@ from pathlib import Path
 import crutchgait
 import pytest
 from crutchgait import cli
+from crutchgait.patterns import gait_patterns
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 CONFIGS = sorted(EXAMPLES.glob("*.toml"))
@@ -33,9 +34,12 @@ def _readme_table() -> dict[str, list[str]]:
 def test_there_are_examples_for_every_pattern_and_actuation():
     configs = [crutchgait.load_config(path) for path in CONFIGS]
     combinations = {(c.gait.pattern, c.actuation.type) for c in configs}
-    patterns = {"swing-through", "three-point"}
     actuations = {"torque_tau", "torque_jerk", "mtg"}
-    assert combinations == {(p, a) for p in patterns for a in actuations}
+    for pattern in ("swing-through", "three-point"):
+        assert {(pattern, a) for a in actuations} <= combinations
+    # Every registered pattern has its examples with ideal torques and with MTGs.
+    for pattern in gait_patterns():
+        assert {(pattern.name, "torque_tau"), (pattern.name, "mtg")} <= combinations
 
 
 @pytest.mark.parametrize("path", CONFIGS, ids=lambda p: p.name)

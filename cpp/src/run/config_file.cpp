@@ -141,7 +141,7 @@ Field choiceField(std::string path, Access ref, std::string doc) {
   const std::string expected = "one of " + joined(gait::choiceNames<E>());
   for (size_t k = 0; k < gait::choicesOf<E>().size(); ++k) {
     const gait::Choice<E>& c = gait::choicesOf<E>()[k];
-    doc += (k ? "; " : " ") + c.name + ": " + c.doc;
+    doc += (k ? ", `" : " Choices: `") + c.name + "` (" + c.doc + ")";
   }
   doc += ".";
   return {path,
