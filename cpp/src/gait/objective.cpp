@@ -2,7 +2,6 @@
 
 #include <algorithm>
 
-#include "crutchgait/biomech/smooth.hpp"
 #include "crutchgait/gait/problem.hpp"
 
 namespace crutchgait::gait {
@@ -54,14 +53,7 @@ AD jointPower(const GaitProblem& g, const NodeContext& n) {
   return sum;
 }
 
-/// Smoothing of the compressive part of a sphere's vertical force: in swing the force is ~1e-2 N or more
-/// (1.5 cm above the ground), where the smooth part equals the force within 3e-5 N.
-constexpr double kCompressionSmoothing = 1e-3;  // N
-
-/// Creep of the loaded foot spheres, (F_y+ / BW) (v_slip / v_transition)^2, F_y+ the smooth compressive part
-/// of the sphere's vertical force: non-negative by construction. (Weighted by the signed force, a slightly
-/// adhesive contact made the term negative and unbounded below: "optimal" at an objective of -590 with the
-/// healthy foot on its 3 BW bound.)
+/// Creep of the loaded foot spheres, (F_y / BW) (v_slip / v_transition)^2: smooth, zero in swing.
 AD footSlip(const GaitProblem& g, const NodeContext& n) {
   AD creep(0);
   const double v_t = g.config.contact.foot_friction_transition;
@@ -69,9 +61,8 @@ AD footSlip(const GaitProblem& g, const NodeContext& n) {
     for (size_t k = 0; k < g.contacts.contacts[c].spheres.size(); ++k, ++sphere) {
       if (g.contacts.contacts[c].kind != ContactKind::Foot) continue;
       const auto& v = n.contact.contact_point_velocity[sphere];
-      const AD compression =
-          biomech::smooth::positivePart(n.contact.external[sphere].force.y(), kCompressionSmoothing);
-      creep += compression / g.body_weight * (v.x() * v.x() + v.z() * v.z()) / (v_t * v_t);
+      creep += n.contact.external[sphere].force.y() / g.body_weight * (v.x() * v.x() + v.z() * v.z()) /
+               (v_t * v_t);
     }
   return creep;
 }
