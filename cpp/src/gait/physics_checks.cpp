@@ -119,9 +119,8 @@ void actuatorChecks(const GaitResult& r, const multibody::Model& model, const Ph
   double excess = 0.0;
   for (size_t j = 0; j < r.residuals.names.size(); ++j) {
     const auto& coordinate = model.coordinates()[model.coordinateIndex(r.residuals.names[j])];
-    const double bound = coordinate.type == multibody::MotionType::Translation
-                             ? r.config.actuation.residual_force_bound
-                             : r.config.actuation.residual_moment_bound;
+    const double bound =
+        r.config.actuation.residualBound(coordinate.type == multibody::MotionType::Translation);
     const double largest =
         r.residuals.values.col(static_cast<Eigen::Index>(j)).head(rows).cwiseAbs().maxCoeff();
     excess = std::max(excess, largest - bound);

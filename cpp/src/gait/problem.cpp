@@ -239,9 +239,7 @@ void GaitProblem::addPathGroup(PathConstraintGroup group) {
 }
 
 double GaitProblem::residualBound(int coordinate) const {
-  return model->coordinates()[coordinate].type == MotionType::Translation
-             ? config.actuation.residual_force_bound
-             : config.actuation.residual_moment_bound;
+  return config.actuation.residualBound(model->coordinates()[coordinate].type == MotionType::Translation);
 }
 
 std::string resolveConfigPath(const std::string& file, const std::string& base_dir) {
