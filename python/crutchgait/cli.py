@@ -1,7 +1,8 @@
 """The `crutchgait` command line (also `python -m crutchgait`).
 
 Exit codes: 0 success, 2 user error (bad configuration, arguments or missing files: a message, no
-traceback), 3 solver failure (`solve`)."""
+traceback), 3 no success (`solve`): the solver did not converge, or it converged to a result that fails a
+physics check (the result folder is written either way, with its status)."""
 
 from __future__ import annotations
 
@@ -93,6 +94,8 @@ def _solve(args) -> int:
         print(f"{len(failed)} of {len(checks)} physics checks failed:")
         for c in failed:
             print(f"  {c['name']} = {c['value']:.3g} {c['unit']} > {c['limit']:.3g} ({c['meaning']})")
+    for warning in m.get("warnings", []):
+        print(f"warning: {warning}")
     print(f"result: {result.path}")
     return EXIT_OK if result.success else EXIT_SOLVER_FAILURE
 

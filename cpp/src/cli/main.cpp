@@ -2,7 +2,9 @@
 //   crutchgait-solve CONFIG [-o DIR] [--overwrite]   solve and write the result folder
 //   crutchgait-solve --check CONFIG                  validate only
 //   crutchgait-solve --write-reference-models DIR    regenerate the shipped model files
-// Exit codes: 0 success, 2 user error (arguments, configuration), 3 the solver did not converge.
+// Exit codes: 0 success (converged and every physics check passed), 2 user error (arguments,
+// configuration), 3 no success: the solver did not converge, or converged to a result that fails a physics
+// check (the result folder is written either way, with its status).
 #include <cstring>
 #include <filesystem>
 #include <iostream>
@@ -37,14 +39,15 @@ std::string baseDir(const std::string& config_path) {
 }
 
 void printSummary(const crutchgait::gait::GaitResult& r, const std::string& folder) {
-  std::cout << "\nstatus: " << r.ocp.status_text << " after " << r.ocp.iterations << " iterations, "
+  std::cout << "\nstatus: " << r.status() << " after " << r.ocp.iterations << " iterations, "
             << r.ocp.nlp.timing.total << " s (NLP evaluation " << r.ocp.nlp.timing.nlp_evaluation << " s)\n";
   std::cout << "objective " << r.ocp.objective << " =";
   for (const auto& t : r.ocp.objective_terms) std::cout << " " << t.name << " " << t.value;
   std::cout << "\npeak vertical force [body weights]:";
   for (const auto& c : r.contacts)
     std::cout << " " << c.name << " " << c.force.col(1).maxCoeff() / r.body_weight_n;
-  std::cout << "\n" << crutchgait::gait::physicsSummary(crutchgait::gait::physicsChecks(r));
+  std::cout << "\n" << crutchgait::gait::physicsSummary(r.physics_checks);
+  for (const std::string& w : r.warnings) std::cout << "\nwarning: " << w;
   std::cout << "\nresult: " << folder << "\n";
 }
 

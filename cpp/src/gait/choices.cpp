@@ -50,7 +50,9 @@ template <>
 const std::vector<Choice<Periodicity>>& choicesOf<Periodicity>() {
   static const std::vector<Choice<Periodicity>> table = {
       {Periodicity::Full, "full", "every state but the forward translation returns to its start"},
-      {Periodicity::Relaxed, "relaxed", "joint angles end within gait.relaxed_tolerance_deg of their start"}};
+      {Periodicity::Relaxed, "relaxed",
+       "joint angles end within gait.relaxed_tolerance_deg of their start; every foot and crutch tip still "
+       "advances exactly one stride"}};
   return table;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "crutchgait/gait/limb_advance.hpp"
 #include "crutchgait/multibody.hpp"
 
 namespace crutchgait::gait {
@@ -19,7 +20,7 @@ PathConstraintGroup dynamicsGroup(const GaitProblem& g) {
     group.rows.push_back({"dynamics_" + g.model->coordinates()[i].name, Bounds::fixed(0.0), g.torque_scale});
   const GaitProblem* gp = &g;
   group.evaluate = [gp](const NodeContext& n, OutputSlice& out) {
-    for (int k = 0; k < out.size(); ++k) out[k] = n.tau_id[gp->actuated[k]] - n.actuator_torque[k];
+    for (int k = 0; k < out.size(); ++k) out[k] = n.tau_id[gp->actuated[k]] - n.joint_torque[k];
   };
   return group;
 }
@@ -208,6 +209,36 @@ void addGenericConstraints(GaitProblem& g) {
   if (!g.sagittal) g.addPathGroup(crutchLateralGroup(g));
 }
 
+namespace {
+
+/// Every foot and crutch tip advances one stride forward (and none sideways unless the model is planar):
+/// with relaxed periodicity the joints close the cycle only within a tolerance, so this is not implied.
+void addStrideAdvance(GaitProblem& g) {
+  std::vector<std::string> names;
+  std::vector<Bounds> bounds;
+  for (const Contact& c : g.contacts.contacts) {
+    names.push_back("stride_advance_" + c.name);
+    bounds.push_back(Bounds::fixed(g.config.gait.stride));
+    if (g.sagittal) continue;
+    names.push_back("lateral_advance_" + c.name);
+    bounds.push_back(Bounds::fixed(0.0));
+  }
+  const GaitProblem* gp = &g;
+  g.ocp.addBoundaryConstraints(names, bounds, [gp](const auto& in, auto& c) {
+    using Vec = std::decay_t<decltype(in.phase(0).x0)>;
+    const int nq = gp->layout.nq;
+    const Vec q0 = in.phase(0).x0.segment(gp->layout.q, nq), qf = in.phase(0).xf.segment(gp->layout.q, nq);
+    const auto advances = limbAdvances(*gp->model, gp->contacts, q0, qf);
+    int row = 0;
+    for (const auto& d : advances) {
+      c[row++] = d.x();
+      if (!gp->sagittal) c[row++] = d.z();
+    }
+  });
+}
+
+}  // namespace
+
 void addPeriodicity(GaitProblem& g) {
   const ocp::Phase& phase = g.ocp.phase(0);
   const bool relaxed = g.config.gait.periodicity == Periodicity::Relaxed;
@@ -228,6 +259,7 @@ void addPeriodicity(GaitProblem& g) {
     for (size_t k = 0; k < states.size(); ++k)
       c[static_cast<int>(k)] = in.phase(0).xf[states[k]] - in.phase(0).x0[states[k]];
   });
+  if (relaxed) addStrideAdvance(g);
 }
 
 }  // namespace crutchgait::gait

@@ -1,5 +1,6 @@
 #include "crutchgait/gait/contact_set.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -99,10 +100,14 @@ ContactSet contactSetFor(const multibody::Model& model, Side injured_side, const
   return set;
 }
 
-ContactWrench contactWrench(const ContactSet& set, int contact, const ContactState<double>& state) {
+namespace {
+
+/// Reduces the spheres of a contact on `body` (any body when body < 0).
+ContactWrench reducedWrench(const ContactSet& set, int contact, int body, const ContactState<double>& state) {
   std::vector<biomech::SphereContactForce<double>> spheres;
   const int first = set.firstSphere(contact);
   for (size_t k = 0; k < set.contacts[contact].spheres.size(); ++k) {
+    if (body >= 0 && set.contacts[contact].spheres[k].body != body) continue;
     biomech::SphereContactForce<double> f;
     f.force = state.external[first + k].force;
     f.point = state.application[first + k];
@@ -113,6 +118,24 @@ ContactWrench contactWrench(const ContactSet& set, int contact, const ContactSta
   const Eigen::Vector3d force = wrench.wrench.head<3>(), moment = wrench.wrench.tail<3>();
   const Eigen::Vector3d& cop = wrench.centre_of_pressure;
   return {force, cop, moment - cop.cross(force)};
+}
+
+}  // namespace
+
+ContactWrench contactWrench(const ContactSet& set, int contact, const ContactState<double>& state) {
+  return reducedWrench(set, contact, -1, state);
+}
+
+ContactWrench contactWrenchOnBody(const ContactSet& set, int contact, int body,
+                                  const ContactState<double>& state) {
+  return reducedWrench(set, contact, body, state);
+}
+
+std::vector<int> contactBodies(const Contact& contact) {
+  std::vector<int> bodies;
+  for (const ContactSphere& s : contact.spheres)
+    if (std::find(bodies.begin(), bodies.end(), s.body) == bodies.end()) bodies.push_back(s.body);
+  return bodies;
 }
 
 }  // namespace crutchgait::gait

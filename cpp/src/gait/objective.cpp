@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "crutchgait/biomech/smooth.hpp"
 #include "crutchgait/gait/problem.hpp"
 
 namespace crutchgait::gait {
@@ -9,7 +10,7 @@ namespace crutchgait::gait {
 namespace {
 
 AD effort(const GaitProblem& g, const NodeContext& n) {
-  return std::visit([&](const auto& a) { return a.effort(n.x(), n.u(), n.actuator_torque); }, g.actuation);
+  return std::visit([&](const auto& a) { return a.effort(n.x(), n.u(), n.active_torque); }, g.actuation);
 }
 
 AD jerk(const GaitProblem& g, const NodeContext& n) {
@@ -47,24 +48,32 @@ AD grfRate(const GaitProblem& g, const NodeContext& n) {
 AD jointPower(const GaitProblem& g, const NodeContext& n) {
   AD sum(0);
   for (size_t k = 0; k < g.actuated.size(); ++k) {
-    const AD p = n.actuator_torque[static_cast<int>(k)] * n.qd[g.actuated[k]] / g.torque_scale;
+    const AD p = n.active_torque[static_cast<int>(k)] * n.qd[g.actuated[k]] / g.torque_scale;
     sum += p * p;
   }
   return sum;
 }
 
-/// Creep of the loaded foot spheres, (F_y / BW) (v_slip / v_transition)^2: smooth, zero in swing.
+/// Smoothing of the compressive part of a sphere's vertical force [N]: its value at zero load is half of it,
+/// and the square of the smoothed part has a curvature bounded independently of it.
+constexpr double kCompressionSmoothingN = 0.1;
+
+/// Frictional slip power of the loaded foot spheres, squared: sum of (F_y+ / BW * v_slip / v_transition)^2
+/// with F_y+ the smooth compressive part of each sphere's vertical force. Non-negative by construction: an
+/// adhesive (negative) vertical force weighs nothing, so it cannot make the term negative.
 AD footSlip(const GaitProblem& g, const NodeContext& n) {
-  AD creep(0);
+  AD sum(0);
   const double v_t = g.config.contact.foot_friction_transition;
   for (size_t c = 0, sphere = 0; c < g.contacts.contacts.size(); ++c)
     for (size_t k = 0; k < g.contacts.contacts[c].spheres.size(); ++k, ++sphere) {
       if (g.contacts.contacts[c].kind != ContactKind::Foot) continue;
       const auto& v = n.contact.contact_point_velocity[sphere];
-      creep += n.contact.external[sphere].force.y() / g.body_weight * (v.x() * v.x() + v.z() * v.z()) /
-               (v_t * v_t);
+      const AD load =
+          biomech::smooth::positivePart(n.contact.external[sphere].force.y(), kCompressionSmoothingN) /
+          g.body_weight;
+      sum += load * load * (v.x() * v.x() + v.z() * v.z()) / (v_t * v_t);
     }
-  return creep;
+  return sum;
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "crutchgait/gait/contact_set.hpp"
+#include "crutchgait/gait/limb_advance.hpp"
 #include "crutchgait/multibody.hpp"
 
 namespace crutchgait::gait {
@@ -64,7 +65,8 @@ void kinematicChecks(const GaitResult& r, const multibody::Model& model, const P
   for (size_t c = 0; c < nc; ++c)
     if (!reported[c])
       throw std::logic_error("physics checks: the result has no contact " + set.contacts[c].name);
-  double off_axis = 0.0, pull = 0.0;
+  double off_axis = 0.0, pull = 0.0, adhesion = 0.0;
+  const bool sphere_forces = r.config.contact.grf == GrfFormulation::Model;
   ContactState<double> state;
   for (Eigen::Index k = 0; k < n; ++k) {
     const Eigen::VectorXd q = r.coordinates.values.row(k).transpose(),
@@ -75,8 +77,11 @@ void kinematicChecks(const GaitResult& r, const multibody::Model& model, const P
     for (size_t c = 0; c < nc; ++c) {
       const Contact& contact = set.contacts[c];
       SlipMeter meter;
-      for (size_t s = 0; s < contact.spheres.size(); ++s, ++sphere)
+      for (size_t s = 0; s < contact.spheres.size(); ++s, ++sphere) {
         meter.add(state.contact_point_velocity[sphere], state.external[sphere].force.y());
+        if (sphere_forces) adhesion = std::max(adhesion, -state.external[sphere].force.y());
+      }
+      adhesion = std::max(adhesion, -reported[c]->force(k, 1));
       const double load = state.resultant[c].y();
       if (load > tol.stance_load_bw * r.body_weight_n) {
         slip[c][k] = meter.speed();
@@ -92,6 +97,8 @@ void kinematicChecks(const GaitResult& r, const multibody::Model& model, const P
       }
     }
   }
+  out.push_back({"no_adhesion", "largest pulling vertical force of a contact sphere or contact on the ground",
+                 adhesion, tol.adhesion_n, "N"});
   out.push_back({"crutch_force_on_axis", "largest |f x axis| / (1 N + |f|) of the crutch forces", off_axis,
                  tol.crutch_off_axis, "-"});
   out.push_back({"crutch_force_pushes", "largest pulling crutch force along the axis", std::max(pull, 0.0),
@@ -109,12 +116,14 @@ void kinematicChecks(const GaitResult& r, const multibody::Model& model, const P
 
 void actuatorChecks(const GaitResult& r, const multibody::Model& model, const PhysicsTolerances& tol,
                     std::vector<PhysicsCheck>& out) {
-  // Dynamics hold at the collocation points: every state node but the last.
-  const Eigen::Index rows = r.time.size() - 1;
+  // Every written sample with full periodicity (the last is the first shifted by the stride); otherwise
+  // the last, no collocation point, is left out.
+  const bool periodic = r.config.gait.periodicity == Periodicity::Full;
+  const Eigen::Index rows = periodic ? r.time.size() : r.time.size() - 1;
+  const std::string where = periodic ? "at every sample" : "at every sample but t = T";
   const Eigen::MatrixXd gap =
       (r.joint_torques_id.values - r.joint_torques_actuator.values).topRows(rows).cwiseAbs();
-  out.push_back({"inverse_dynamics_equals_actuators",
-                 "largest |tau_ID - tau_actuator| at the collocation points",
+  out.push_back({"inverse_dynamics_equals_actuators", "largest |tau_ID - tau_actuator| " + where,
                  gap.size() ? gap.maxCoeff() : 0.0, tol.torque_gap_nm, "N m"});
   double excess = 0.0;
   for (size_t j = 0; j < r.residuals.names.size(); ++j) {
@@ -125,8 +134,34 @@ void actuatorChecks(const GaitResult& r, const multibody::Model& model, const Ph
         r.residuals.values.col(static_cast<Eigen::Index>(j)).head(rows).cwiseAbs().maxCoeff();
     excess = std::max(excess, largest - bound);
   }
-  out.push_back({"residuals_within_bounds", "largest residual force/moment beyond its bound",
+  out.push_back({"residuals_within_bounds", "largest residual force/moment beyond its bound " + where,
                  std::max(excess, 0.0), tol.residual_bound_excess, "N or N m"});
+}
+
+/// The solution's own first and last configurations (the NLP states at t = 0 and t = T).
+std::pair<Eigen::VectorXd, Eigen::VectorXd> endConfigurations(const GaitResult& r,
+                                                              const multibody::Model& model) {
+  Eigen::VectorXd q0(model.nq()), qf(model.nq());
+  const nlp::PhaseSolution& p = r.ocp.phases.at(0);
+  for (int i = 0; i < model.nq(); ++i) {
+    const int c = p.stateColumn(model.coordinates()[i].name);
+    q0[i] = p.states(0, c);
+    qf[i] = p.states(p.states.rows() - 1, c);
+  }
+  return {q0, qf};
+}
+
+void strideAdvance(const GaitResult& r, const multibody::Model& model, const PhysicsTolerances& tol,
+                   std::vector<PhysicsCheck>& out) {
+  if (r.ocp.phases.empty()) return;
+  const ContactSet set = contactSetFor(model, r.config.gait.injured_side, r.config.contact);
+  const auto [q0, qf] = endConfigurations(r, model);
+  double worst = 0.0;
+  for (const Eigen::Vector3d& d : limbAdvances<double>(model, set, q0, qf))
+    worst = std::max({worst, std::abs(d.x() - r.config.gait.stride), std::abs(d.z())});
+  out.push_back({"limbs_advance_one_stride",
+                 "largest |advance - stride| (forward) or |advance| (sideways) of a foot or crutch tip",
+                 worst, tol.stride_advance_m, "m"});
 }
 
 }  // namespace
@@ -137,8 +172,48 @@ std::vector<PhysicsCheck> physicsChecks(const GaitResult& result, const PhysicsT
   const multibody::Model model(result.model);
   forceBalance(result, tolerances, checks);
   kinematicChecks(result, model, tolerances, checks);
+  strideAdvance(result, model, tolerances, checks);
   actuatorChecks(result, model, tolerances, checks);
   return checks;
+}
+
+std::vector<JointLimitTime> jointLimitTimes(const GaitResult& r, const PhysicsTolerances& tolerances) {
+  std::vector<JointLimitTime> out;
+  const Eigen::Index n = r.time.size();
+  if (n < 2) return out;
+  const multibody::Model model(r.model);
+  const double margin = tolerances.joint_limit_margin_rad;
+  for (const std::string& name : r.joint_torques_id.names) {
+    const auto bounds = r.coordinate_bounds.find(name);
+    const int c = r.coordinates.column(name);
+    if (bounds == r.coordinate_bounds.end() || c < 0) continue;
+    if (model.coordinates()[model.coordinateIndex(name)].type != multibody::MotionType::Rotation) continue;
+    const Eigen::VectorXd q = r.coordinates.values.col(c);
+    const auto share = [&](auto near) {
+      Eigen::VectorXd at(n);
+      for (Eigen::Index k = 0; k < n; ++k) at[k] = near(q[k]) ? 1.0 : 0.0;
+      return cycleMean(r.time, at);
+    };
+    const double lo = bounds->second.lower, up = bounds->second.upper;
+    out.push_back({name, lo, up, share([&](double v) { return v < lo + margin; }),
+                   share([&](double v) { return v > up - margin; })});
+  }
+  return out;
+}
+
+void assessPhysics(GaitResult& result, const PhysicsTolerances& tolerances) {
+  result.physics_checks = physicsChecks(result, tolerances);
+  result.joint_limits = jointLimitTimes(result, tolerances);
+  for (const JointLimitTime& j : result.joint_limits) {
+    if (j.fraction() <= tolerances.joint_limit_warning_fraction) continue;
+    std::ostringstream w;
+    w.precision(3);
+    w << j.coordinate << " is within " << tolerances.joint_limit_margin_rad * 180.0 / M_PI
+      << " deg of a range limit for " << 100.0 * j.fraction() << " % of the cycle (lower "
+      << j.lower * 180.0 / M_PI << " deg: " << 100.0 * j.at_lower << " %, upper " << j.upper * 180.0 / M_PI
+      << " deg: " << 100.0 * j.at_upper << " %)";
+    result.warnings.push_back(w.str());
+  }
 }
 
 std::string physicsSummary(const std::vector<PhysicsCheck>& checks) {

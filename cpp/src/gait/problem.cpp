@@ -214,6 +214,12 @@ void measureProblem(GaitProblem& g) {
   for (int i = 0; i < model.nq(); ++i) (isRoot(model.coordinates()[i]) ? g.root : g.actuated).push_back(i);
 }
 
+std::vector<std::string> actuatedNames(const ActuationSetup& s) {
+  std::vector<std::string> names;
+  for (int k = 0; k < s.na(); ++k) names.push_back(s.actuatedName(k));
+  return names;
+}
+
 ActuationSetup actuationSetupFor(const GaitProblem& g) {
   ActuationSetup s;
   for (const auto& c : g.model->coordinates()) s.coordinates.push_back(c.name);
@@ -223,6 +229,8 @@ ActuationSetup actuationSetupFor(const GaitProblem& g) {
   s.activation_dynamics = g.config.actuation.activation_dynamics;
   if (g.config.actuation.type == Actuation::Mtg)
     s.mtg = mtgPairsFor(g.config, *g.model, g.actuated, g.body_weight / -g.model->gravity().y());
+  else
+    s.passive = passiveJointsFor(g.config, actuatedNames(s));
   return s;
 }
 
@@ -304,10 +312,14 @@ void evaluateNode(const GaitProblem& g, const ocp::NodeInput<AD>& in, NodeContex
   if (l.grf_x) useGrfVariables(g, in, n.contact);
   n.tau_id = multibody::inverseDynamics<AD>(model, data, n.q, n.qd, n.qdd, n.contact.external);
   const int na = static_cast<int>(g.actuated.size());
-  n.actuator_torque.resize(na);
+  n.joint_torque.resize(na);
+  n.active_torque.resize(na);
   std::visit(
       [&](const auto& a) {
-        for (int k = 0; k < na; ++k) n.actuator_torque[k] = a.torque(in.x, in.u, n.q, n.qd, k);
+        for (int k = 0; k < na; ++k) {
+          n.joint_torque[k] = a.torque(in.x, in.u, n.q, n.qd, k);
+          n.active_torque[k] = a.activeTorque(in.x, in.u, n.q, n.qd, k);
+        }
       },
       g.actuation);
 }

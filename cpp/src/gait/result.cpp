@@ -9,4 +9,20 @@ int TimeSeries::column(const std::string& name) const {
   return it == names.end() ? -1 : static_cast<int>(it - names.begin());
 }
 
+bool GaitResult::physical() const {
+  return std::all_of(physics_checks.begin(), physics_checks.end(), [](const auto& c) { return c.passed(); });
+}
+
+bool GaitResult::success() const {
+  return ocp.success && physical();
+}
+
+std::string GaitResult::status() const {
+  if (!ocp.success || physical()) return ocp.status_text;
+  std::string failed;
+  for (const PhysicsCheck& c : physics_checks)
+    if (!c.passed()) failed += (failed.empty() ? "" : ", ") + c.name;
+  return "converged but unphysical (" + ocp.status_text + "; failed: " + failed + ")";
+}
+
 }  // namespace crutchgait::gait

@@ -1,8 +1,10 @@
 #include "crutchgait/gait/solve.hpp"
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cppad/configure.hpp>
 
+#include "crutchgait/gait/physics_checks.hpp"
 #include "crutchgait/multibody.hpp"
 
 namespace crutchgait::gait {
@@ -55,6 +57,20 @@ Eigen::MatrixXd controlsAtStateNodes(const nlp::PhaseSolution& p) {
   return u;
 }
 
+/// States and controls of every result sample. The final state node is no collocation point, so the
+/// dynamics do not hold there for the extrapolated controls: with full periodicity it is written as the
+/// first sample shifted by the stride (the periodicity constraints make them the same state).
+std::pair<Eigen::MatrixXd, Eigen::MatrixXd> resultSamples(const GaitProblem& g, const nlp::PhaseSolution& p) {
+  Eigen::MatrixXd x = p.states, u = controlsAtStateNodes(p);
+  if (g.config.gait.periodicity == Periodicity::Full) {
+    const Eigen::Index last = x.rows() - 1;
+    x.row(last) = x.row(0);
+    x(last, g.layout.q + g.model->coordinateIndex("pelvis_tx")) += g.config.gait.stride;
+    u.row(last) = u.row(0);
+  }
+  return {x, u};
+}
+
 TimeSeries series(std::vector<std::string> names, int samples) {
   TimeSeries t;
   t.names = std::move(names);
@@ -77,7 +93,7 @@ GaitResult gaitResultFrom(const GaitProblem& g, const nlp::OcpResult& ocp) {
   if (ocp.phases.empty()) return r;
   const nlp::PhaseSolution& p = ocp.phases[0];
   const int n = static_cast<int>(p.time.size());
-  const Eigen::MatrixXd u = controlsAtStateNodes(p);
+  const auto [states, u] = resultSamples(g, p);
   r.time = p.time;
 
   std::vector<std::string> coords, actuated, root;
@@ -89,16 +105,20 @@ GaitResult gaitResultFrom(const GaitProblem& g, const nlp::OcpResult& ocp) {
   r.accelerations = series(coords, n);
   r.joint_torques_id = series(actuated, n);
   r.joint_torques_actuator = series(actuated, n);
+  r.joint_torques_passive = series(actuated, n);
   r.residuals = series(root, n);
   std::visit([&](const auto& a) { a.prepareResult(r, n); }, g.actuation);
-  for (const Contact& c : g.contacts.contacts)
-    r.contacts.push_back({c.name, c.kind, c.side, c.role, Eigen::MatrixXd::Zero(n, 3),
-                          Eigen::MatrixXd::Zero(n, 3), Eigen::MatrixXd::Zero(n, 3)});
+  const auto zeros = [n] { return Eigen::MatrixXd::Zero(n, 3); };
+  for (const Contact& c : g.contacts.contacts) {
+    r.contacts.push_back({c.name, c.kind, c.side, c.role, zeros(), zeros(), zeros(), {}});
+    for (int body : contactBodies(c))
+      r.contacts.back().body_loads.push_back({m.bodies()[body].name, zeros(), zeros(), zeros()});
+  }
 
   multibody::Data<double> data(m);
   ContactState<double> contact;
   for (int k = 0; k < n; ++k) {
-    const Eigen::VectorXd x = p.states.row(k).transpose();
+    const Eigen::VectorXd x = states.row(k).transpose();
     const Eigen::VectorXd uk = u.row(k).transpose();
     const Eigen::VectorXd q = x.segment(l.q, l.nq), qd = x.segment(l.qd, l.nq);
     const Eigen::VectorXd qdd =
@@ -113,7 +133,10 @@ GaitResult gaitResultFrom(const GaitProblem& g, const nlp::OcpResult& ocp) {
         [&](const auto& a) {
           for (size_t j = 0; j < g.actuated.size(); ++j) {
             r.joint_torques_id.values(k, j) = tau[g.actuated[j]];
-            r.joint_torques_actuator.values(k, j) = a.torque(x, uk, q, qd, static_cast<int>(j));
+            const int i = static_cast<int>(j);
+            r.joint_torques_actuator.values(k, j) = a.torque(x, uk, q, qd, i);
+            r.joint_torques_passive.values(k, j) =
+                a.torque(x, uk, q, qd, i) - a.activeTorque(x, uk, q, qd, i);
           }
           a.recordSample(k, x, uk, q, qd, r);
         },
@@ -124,10 +147,21 @@ GaitResult gaitResultFrom(const GaitProblem& g, const nlp::OcpResult& ocp) {
       r.contacts[c].force.row(k) = w.force.transpose();
       r.contacts[c].point.row(k) = w.point.transpose();
       r.contacts[c].torque.row(k) = w.torque.transpose();
+      const std::vector<int> bodies = contactBodies(g.contacts.contacts[c]);
+      for (size_t b = 0; b < bodies.size(); ++b) {
+        const ContactWrench part = contactWrenchOnBody(g.contacts, static_cast<int>(c), bodies[b], contact);
+        BodyLoad& load = r.contacts[c].body_loads[b];
+        load.force.row(k) = part.force.transpose();
+        load.point.row(k) = part.point.transpose();
+        load.torque.row(k) = part.torque.transpose();
+      }
     }
   }
   const int tx = m.coordinateIndex("pelvis_tx");
   r.distance_m = r.coordinates.values(n - 1, tx) - r.coordinates.values(0, tx);
+  for (const ocp::VariableSpec& s : g.ocp.phase(0).states())
+    if (std::find(coords.begin(), coords.end(), s.name) != coords.end()) r.coordinate_bounds[s.name] = s.path;
+  assessPhysics(r);
   return r;
 }
 

@@ -54,7 +54,7 @@ py::dict solveConfig(const std::string& toml, const std::string& source, const s
   py::dict out;
   out["folder"] = folder;
   out["success"] = result.success();
-  out["status"] = result.ocp.status_text;
+  out["status"] = result.status();
   out["iterations"] = result.ocp.iterations;
   out["objective"] = result.ocp.objective;
   out["solve_time_s"] = result.ocp.nlp.timing.total;

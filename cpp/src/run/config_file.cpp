@@ -279,6 +279,13 @@ const std::vector<Field>& fields() {
         booleanField(
             "actuation.activation_dynamics", [](auto& c) -> auto& { return c.actuation.activation_dynamics; },
             "First-order activation dynamics for the MTGs."),
+        booleanField(
+            "actuation.passive_torques", [](auto& c) -> auto& { return c.actuation.passive_torques; },
+            "Passive joint torques at every actuated joint, for every actuation type: PredSim's exponential "
+            "range-limit torques (Falisse et al. 2019, after Anderson & Pandy 2001) and damping 0.1 N m "
+            "s/rad "
+            "(with MTGs also the generators' own passive curves where no limit row exists). false: none, so "
+            "joint ranges act as free hard stops."),
         numberField(
             "actuation.residual_force_bound",
             [](auto& c) -> auto& { return c.actuation.residual_force_bound; }, 0.0, 1e4, false,

@@ -161,6 +161,7 @@ Table torquesTable(const GaitResult& r, const multibody::Model& model) {
   };
   addAll(r.joint_torques_id, "joint_torques_id", "_id");
   addAll(r.joint_torques_actuator, "joint_torques_actuator", "_actuator");
+  addAll(r.joint_torques_passive, "joint_torques_passive", "_passive");
   addAll(r.residuals, "residuals", "_residual");
   return t.build();
 }
@@ -201,22 +202,37 @@ Table ocpTable(const GaitResult& r, const multibody::Model& model, bool states) 
   return b.build();
 }
 
-/// GRF in OpenSim's external-loads layout: `<contact>_force_v{x,y,z}`, `<contact>_force_p{x,y,z}`,
-/// `<contact>_torque_{x,y,z}`, world frame.
+/// Force, point and torque columns `<prefix>_force_v{x,y,z}`, `<prefix>_force_p{x,y,z}`,
+/// `<prefix>_torque_{x,y,z}` in OpenSim's external-loads layout, world frame.
+void addWrenchColumns(TableBuilder& t, const std::string& prefix, const Eigen::MatrixXd& force,
+                      const Eigen::MatrixXd& point, const Eigen::MatrixXd& torque, Eigen::Index samples) {
+  static const char axes[] = {'x', 'y', 'z'};
+  for (const auto* m : {&force, &point, &torque}) {
+    requireRows(*m, samples, "load '" + prefix + "'");
+    if (m->cols() != 3)
+      throw std::invalid_argument("writeResultFolder: load '" + prefix + "' has " +
+                                  std::to_string(m->cols()) + " columns, expected 3 (x, y, z)");
+  }
+  for (int a = 0; a < 3; ++a) t.add(prefix + "_force_v" + axes[a], "N", force.col(a), 1.0);
+  for (int a = 0; a < 3; ++a) t.add(prefix + "_force_p" + axes[a], "m", point.col(a), 1.0);
+  for (int a = 0; a < 3; ++a) t.add(prefix + "_torque_" + axes[a], "N m", torque.col(a), 1.0);
+}
+
+/// GRF per foot and crutch (each reduced to its centre of pressure): what a biomechanist plots.
 Table grfTable(const GaitResult& r) {
   TableBuilder t("grf", ".mot", r.time);
-  static const char axes[] = {'x', 'y', 'z'};
-  for (const gait::ContactTrajectory& c : r.contacts) {
-    for (const auto* m : {&c.force, &c.point, &c.torque}) {
-      requireRows(*m, r.time.size(), "contact '" + c.name + "'");
-      if (m->cols() != 3)
-        throw std::invalid_argument("writeResultFolder: contact '" + c.name + "' has " +
-                                    std::to_string(m->cols()) + " columns, expected 3 (x, y, z)");
-    }
-    for (int a = 0; a < 3; ++a) t.add(c.name + "_force_v" + axes[a], "N", c.force.col(a), 1.0);
-    for (int a = 0; a < 3; ++a) t.add(c.name + "_force_p" + axes[a], "m", c.point.col(a), 1.0);
-    for (int a = 0; a < 3; ++a) t.add(c.name + "_torque_" + axes[a], "N m", c.torque.col(a), 1.0);
-  }
+  for (const gait::ContactTrajectory& c : r.contacts)
+    addWrenchColumns(t, c.name, c.force, c.point, c.torque, r.time.size());
+  return t.build();
+}
+
+/// The same loads body by body (a foot's calcn and toes separately), columns named after the body: what
+/// external_loads.xml applies, so that OpenSim's inverse dynamics sees the forces where the engine does.
+Table bodyLoadsTable(const GaitResult& r) {
+  TableBuilder t("external_loads", ".mot", r.time);
+  for (const gait::ContactTrajectory& c : r.contacts)
+    for (const gait::BodyLoad& b : c.body_loads)
+      addWrenchColumns(t, b.body, b.force, b.point, b.torque, r.time.size());
   return t.build();
 }
 
@@ -230,7 +246,7 @@ std::string storageText(const Table& t, const GaitResult& r) {
   std::ostringstream out;
   out << t.stem << "\nversion=1\nnRows=" << t.values.rows() << "\nnColumns=" << t.values.cols()
       << "\ninDegrees=" << (t.in_degrees ? "yes" : "no") << "\nsuccess=" << (r.success() ? "true" : "false")
-      << "\nstatus=" << r.ocp.status_text << "\nobjective=" << headerValue(r.ocp.objective)
+      << "\nstatus=" << r.status() << "\nobjective=" << headerValue(r.ocp.objective)
       << "\niterations=" << r.ocp.iterations << "\nunits=SI" << (t.in_degrees ? ", rotations in degrees" : "")
       << "\nendheader\n";
   for (size_t c = 0; c < t.columns.size(); ++c) out << (c ? "\t" : "") << t.columns[c];
@@ -278,40 +294,24 @@ std::string csvText(const Table& t) {
   return out.str();
 }
 
-/// The body a contact's force acts on: the body carrying the contact's own point (crutch tip, heel).
-std::string contactBody(const gait::ContactTrajectory& c, const multibody::Model& model) {
-  if (model.hasBody(c.name)) return c.name;
-  const std::string s = gait::suffix(c.side);
-  const bool crutch = c.kind == gait::ContactKind::Crutch;
-  const std::string point = crutch ? "crutch_tip" + s : "heel" + s;
-  const int p = model.pointIndex(point);
-  if (p >= 0) return model.bodies()[model.pointBody(p)].name;
-  const std::string body = crutch ? "crutch" + s : "calcn" + s;
-  if (model.hasBody(body)) return body;
-  throw std::invalid_argument("writeResultFolder: contact '" + c.name + "' (kind '" + gait::nameOf(c.kind) +
-                              "', side '" + gait::nameOf(c.side) +
-                              "'): no body found to apply it to (looked for point '" + point +
-                              "' and body '" + body + "')");
-}
-
-std::string externalLoadsXml(const GaitResult& r, const multibody::Model& model) {
+std::string externalLoadsXml(const GaitResult& r) {
   std::ostringstream out;
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\" ?>\n<OpenSimDocument Version=\"40000\">\n"
       << "  <ExternalLoads name=\"crutchgait_grf\">\n    <objects>\n";
-  for (const gait::ContactTrajectory& c : r.contacts) {
-    const std::string name = io::detail::xmlEscape(c.name);
-    out << "      <ExternalForce name=\"" << name << "\">\n"
-        << "        <applied_to_body>" << io::detail::xmlEscape(contactBody(c, model))
-        << "</applied_to_body>\n"
-        << "        <force_expressed_in_body>ground</force_expressed_in_body>\n"
-        << "        <point_expressed_in_body>ground</point_expressed_in_body>\n"
-        << "        <force_identifier>" << name << "_force_v</force_identifier>\n"
-        << "        <point_identifier>" << name << "_force_p</point_identifier>\n"
-        << "        <torque_identifier>" << name << "_torque_</torque_identifier>\n"
-        << "        <data_source_name>grf.mot</data_source_name>\n"
-        << "      </ExternalForce>\n";
-  }
-  out << "    </objects>\n    <groups />\n    <datafile>grf.mot</datafile>\n  </ExternalLoads>\n"
+  for (const gait::ContactTrajectory& c : r.contacts)
+    for (const gait::BodyLoad& b : c.body_loads) {
+      const std::string name = io::detail::xmlEscape(b.body);
+      out << "      <ExternalForce name=\"" << name << "\">\n"
+          << "        <applied_to_body>" << name << "</applied_to_body>\n"
+          << "        <force_expressed_in_body>ground</force_expressed_in_body>\n"
+          << "        <point_expressed_in_body>ground</point_expressed_in_body>\n"
+          << "        <force_identifier>" << name << "_force_v</force_identifier>\n"
+          << "        <point_identifier>" << name << "_force_p</point_identifier>\n"
+          << "        <torque_identifier>" << name << "_torque_</torque_identifier>\n"
+          << "        <data_source_name>external_loads.mot</data_source_name>\n"
+          << "      </ExternalForce>\n";
+    }
+  out << "    </objects>\n    <groups />\n    <datafile>external_loads.mot</datafile>\n  </ExternalLoads>\n"
       << "</OpenSimDocument>\n";
   return out.str();
 }
@@ -391,11 +391,13 @@ Json contactSummaries(const GaitResult& r, const multibody::Model& model, Json& 
   Json per_contact = Json::object();
   const double duration = n ? r.time(n - 1) - r.time(0) : 0.0;
   for (const gait::ContactTrajectory& c : r.contacts) {
+    Json bodies = Json::array();
+    for (const gait::BodyLoad& b : c.body_loads) bodies.push_back(b.body);
     contacts.push_back({{"name", c.name},
                         {"kind", gait::nameOf(c.kind)},
                         {"side", gait::nameOf(c.side)},
                         {"role", gait::nameOf(c.role)},
-                        {"body", contactBody(c, model)}});
+                        {"bodies", bodies}});
     Eigen::Index at = 0;
     const double peak = n ? c.force.col(1).maxCoeff(&at) : 0.0;
     peaks[c.name] = {
@@ -428,13 +430,25 @@ Json tablesJson(const std::vector<Table>& tables) {
 
 Json physicsChecksJson(const GaitResult& r) {
   Json out = Json::array();
-  for (const gait::PhysicsCheck& c : gait::physicsChecks(r))
+  for (const gait::PhysicsCheck& c : r.physics_checks)
     out.push_back({{"name", c.name},
                    {"meaning", c.meaning},
                    {"value", number(c.value)},
                    {"limit", number(c.limit)},
                    {"unit", c.unit},
                    {"passed", c.passed()}});
+  return out;
+}
+
+/// Per coordinate: its bounds and the share of the cycle spent within the margin of each [degrees, %].
+Json jointLimitsJson(const GaitResult& r) {
+  Json out = Json::object();
+  for (const gait::JointLimitTime& j : r.joint_limits)
+    out[j.coordinate] = {{"lower_deg", number(j.lower * 180.0 / M_PI)},
+                         {"upper_deg", number(j.upper * 180.0 / M_PI)},
+                         {"at_lower_percent", number(100.0 * j.at_lower)},
+                         {"at_upper_percent", number(100.0 * j.at_upper)},
+                         {"at_limit_percent", number(100.0 * j.fraction())}};
   return out;
 }
 
@@ -455,13 +469,16 @@ Json resultDocument(const GaitResult& r, const multibody::Model& model, const st
   Json peaks, mean_grf;
   const Json contacts = contactSummaries(r, model, peaks, mean_grf);
   std::vector<std::string> warnings = r.ocp.warnings;
+  warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
   warnings.insert(warnings.end(), extra_warnings.begin(), extra_warnings.end());
   Json parameters = Json::object();
   for (const auto& [k, v] : r.ocp.parameters) parameters[k] = number(v);
   const Eigen::Index n = r.time.size();
   return {{"format_version", kResultFormatVersion},
           {"success", r.success()},
-          {"status", r.ocp.status_text},
+          {"status", r.status()},
+          {"solver_status", r.ocp.status_text},
+          {"solver_converged", r.ocp.success},
           {"iterations", r.ocp.iterations},
           {"objective", number(r.ocp.objective)},
           {"objective_terms", terms},
@@ -479,6 +496,7 @@ Json resultDocument(const GaitResult& r, const multibody::Model& model, const st
           {"peaks", peaks},
           {"mean_grf", mean_grf},
           {"physics_checks", physicsChecksJson(r)},
+          {"joint_limits", jointLimitsJson(r)},
           {"parameters", parameters},
           {"worst_violations", violations},
           {"warnings", warnings},
@@ -510,6 +528,7 @@ std::vector<Table> resultTables(const GaitResult& r, const multibody::Model& mod
     tables.push_back(ocpTable(r, model, false));
   }
   tables.push_back(grfTable(r));
+  tables.push_back(bodyLoadsTable(r));
   tables.push_back(torquesTable(r, model));
   if (!r.activations.empty())
     tables.push_back(seriesTable("activations", r, r.activations, [](const std::string&) { return ""; }));
@@ -554,7 +573,7 @@ void writeResultFolder(const GaitResult& result, const std::string& dir) {
     write(t.stem + t.extension, storageText(t, result), "OpenSim " + t.stem + " table");
     write(t.stem + ".csv", csvText(t), t.stem + " table (CSV)");
   }
-  write("external_loads.xml", externalLoadsXml(result, model), "OpenSim external loads");
+  write("external_loads.xml", externalLoadsXml(result), "OpenSim external loads");
   std::vector<std::string> warnings;
   try {
     write("model.osim", io::modelToOsim(model), "OpenSim model");

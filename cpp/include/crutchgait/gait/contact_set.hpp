@@ -104,4 +104,12 @@ struct ContactWrench {
 };
 ContactWrench contactWrench(const ContactSet& set, int contact, const ContactState<double>& state);
 
+/// The same reduction for the spheres of one contact that sit on one body (calcn or toes of a foot): what
+/// that body carries, for external loads applied body by body.
+ContactWrench contactWrenchOnBody(const ContactSet& set, int contact, int body,
+                                  const ContactState<double>& state);
+
+/// The bodies a contact's spheres sit on, in the order they first appear.
+std::vector<int> contactBodies(const Contact& contact);
+
 }  // namespace crutchgait::gait

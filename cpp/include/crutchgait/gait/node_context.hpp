@@ -1,5 +1,5 @@
 // What the gait problem computes once per node and every path constraint and objective term reads:
-// the node's variables, kinematics, contact forces, inverse dynamics and actuator torques.
+// the node's variables, kinematics, contact forces, inverse dynamics and joint torques.
 #pragma once
 
 #include <optional>
@@ -19,7 +19,8 @@ struct NodeContext {
   const ocp::NodeInput<AD>* in = nullptr;  ///< the node's states x and controls u
   VectorAD q, qd, qdd;
   VectorAD tau_id;           ///< inverse dynamics of every coordinate under the contact forces
-  VectorAD actuator_torque;  ///< per actuated coordinate
+  VectorAD joint_torque;     ///< per actuated coordinate: actuator plus passive torque (= tau_id)
+  VectorAD active_torque;    ///< per actuated coordinate: the actuator's own (ideal torque, MTG active)
   ContactState<AD> contact;  ///< what the inverse dynamics uses
   /// The contact laws' resultant per contact (with contact.grf = "controls", contact.resultant holds the
   /// force variables instead).

@@ -1,24 +1,19 @@
-// The physics every converged crutch-gait solution must obey, checked on its result: over the periodic
-// cycle the ground carries the weight of body plus crutches and no net horizontal force, crutch forces act
-// along the crutch axis and push, loaded feet and crutch tips do not slide, inverse dynamics equals the
-// actuators, and the residual actuators stay inside their bounds. Written into every result.json.
+// The physics every converged crutch-gait solution must obey, checked on every written sample of its
+// result: over the periodic cycle the ground carries the weight of body plus crutches and no net horizontal
+// force, no contact pulls on the ground (adhesion), crutch forces act along the crutch axis and push,
+// loaded feet and crutch tips do not slide, every foot and crutch tip advances one stride, inverse dynamics
+// equals the actuators, and the residual actuators stay inside their bounds. A result is a success only
+// when the solver converged and all of them pass. The time each joint spends at its range limit is
+// reported, with a warning above a share of the cycle. Written into every result.json.
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <vector>
 
 #include "crutchgait/gait/result.hpp"
 
 namespace crutchgait::gait {
-
-struct PhysicsCheck {
-  std::string name;     ///< e.g. "vertical_grf_balance", "stance_sliding:foot_l"
-  std::string meaning;  ///< one line for people
-  double value = 0.0;   ///< the measured deviation (>= 0)
-  double limit = 0.0;   ///< passes when value <= limit
-  std::string unit;
-  bool passed() const { return value <= limit; }
-};
 
 /// Tolerances of the checks (defaults: the force balance within 1 % of body weight; docs/gait.md).
 struct PhysicsTolerances {
@@ -29,10 +24,21 @@ struct PhysicsTolerances {
   double stance_load_bw = 0.05;         ///< a contact is in stance above this vertical force [body weights]
   double torque_gap_nm = 1e-3;          ///< |tau_ID - tau_actuator| at the collocation points [N m]
   double residual_bound_excess = 1e-3;  ///< residual beyond its bound [N or N m]
+  double adhesion_n = 1.0;              ///< largest pulling vertical force of a sphere or contact [N]
+  double stride_advance_m = 1e-3;       ///< |advance - stride| of a foot or crutch tip over the cycle [m]
+  double joint_limit_margin_rad = M_PI / 180.0;  ///< "at a limit": within 1 degree of a bound
+  double joint_limit_warning_fraction = 0.2;     ///< warn above 20 % of the cycle at a limit
 };
 
 /// All checks on a result with trajectories (an empty list when the result has none).
 std::vector<PhysicsCheck> physicsChecks(const GaitResult& result, const PhysicsTolerances& tolerances = {});
+
+/// Time at the range limits of every actuated rotational coordinate (bounds from result.coordinate_bounds).
+std::vector<JointLimitTime> jointLimitTimes(const GaitResult& result,
+                                            const PhysicsTolerances& tolerances = {});
+
+/// Fills result.physics_checks, result.joint_limits and the joint-limit warnings of result.warnings.
+void assessPhysics(GaitResult& result, const PhysicsTolerances& tolerances = {});
 
 /// "all 9 physics checks passed" or the failed ones, one per line.
 std::string physicsSummary(const std::vector<PhysicsCheck>& checks);

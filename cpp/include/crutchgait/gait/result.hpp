@@ -10,6 +10,7 @@
 
 #include "crutchgait/gait/choices.hpp"
 #include "crutchgait/gait/config.hpp"
+#include "crutchgait/gait/physics_check.hpp"
 #include "crutchgait/multibody/model.hpp"
 #include "crutchgait/nlp/ocp_solver.hpp"
 
@@ -23,6 +24,12 @@ struct TimeSeries {
   bool empty() const { return names.empty(); }
 };
 
+/// The part of a contact's load one body carries (a foot's calcn or toes; a crutch's whole load).
+struct BodyLoad {
+  std::string body;                      ///< the model body it acts on
+  Eigen::MatrixXd force, point, torque;  ///< samples x 3, as in ContactTrajectory
+};
+
 /// One ground contact (a foot or a crutch tip), in world coordinates (x forward, y up, z right).
 struct ContactTrajectory {
   std::string name;  ///< e.g. "foot_r", "crutch_l" — prefix of the OpenSim external-load columns
@@ -32,6 +39,7 @@ struct ContactTrajectory {
   Eigen::MatrixXd force;   ///< samples x 3 [N], acting on the body
   Eigen::MatrixXd point;   ///< samples x 3 [m]: centre of pressure on the ground (biomech::footWrench)
   Eigen::MatrixXd torque;  ///< samples x 3 [N m]: free moment about `point`
+  std::vector<BodyLoad> body_loads;  ///< per body its spheres sit on; they sum to the contact's wrench
 };
 
 struct GaitResult {
@@ -39,21 +47,35 @@ struct GaitResult {
   multibody::ModelSpec model;  ///< the model that was simulated
   nlp::OcpResult ocp;          ///< status, iterate, history, objective terms, violations, timing
 
-  Eigen::VectorXd time;  ///< [s], the state nodes of the mesh (first = 0, last = cycle duration)
+  /// [s], the state nodes of the mesh (first = 0, last = cycle duration). Every sample but the last is a
+  /// collocation point; the last, t = T, is the first shifted by the stride with full periodicity (so its
+  /// dynamics hold exactly) and the interval polynomials' end values otherwise.
+  Eigen::VectorXd time;
   TimeSeries coordinates, speeds, accelerations;  ///< by coordinate name; rad, m (and their rates)
   TimeSeries joint_torques_id;        ///< inverse dynamics incl. contact forces, actuated coordinates [N m]
-  TimeSeries joint_torques_actuator;  ///< what the actuators produce [N m]
+  TimeSeries joint_torques_actuator;  ///< what the actuators produce, passive torques included [N m]
+  TimeSeries joint_torques_passive;   ///< its passive part: range-limit torques and damping [N m]
   TimeSeries residuals;               ///< pelvis residual forces/moments [N, N m]
   TimeSeries activations;     ///< MTG activations, "<coordinate>:flexion" style names; empty otherwise
   TimeSeries mtg_components;  ///< MTG active/passive torque components [N m]; empty otherwise
   std::vector<ContactTrajectory> contacts;
 
-  double body_weight_n = 0.0;                   ///< body mass x g
-  double system_weight_n = 0.0;                 ///< body plus crutches x g
-  double distance_m = 0.0;                      ///< forward distance travelled over the cycle
-  std::map<std::string, std::string> versions;  ///< crutchgait, Ipopt, compiler, ...
+  double body_weight_n = 0.0;                            ///< body mass x g
+  double system_weight_n = 0.0;                          ///< body plus crutches x g
+  double distance_m = 0.0;                               ///< forward distance travelled over the cycle
+  std::map<std::string, std::string> versions;           ///< crutchgait, Ipopt, compiler, ...
+  std::map<std::string, ocp::Bounds> coordinate_bounds;  ///< the problem's path bounds of each coordinate
 
-  bool success() const { return ocp.success; }
+  std::vector<PhysicsCheck> physics_checks;  ///< every check, evaluated on every written sample
+  std::vector<JointLimitTime> joint_limits;  ///< per actuated rotational coordinate
+  std::vector<std::string> warnings;         ///< e.g. a joint held at its range limit
+
+  /// Ipopt converged and every physics check passed.
+  bool success() const;
+  bool physical() const;  ///< every physics check passed
+  /// The solver's status in words, or "converged but unphysical (<failed checks>)" when it converged to a
+  /// result that fails a physics check.
+  std::string status() const;
 };
 
 }  // namespace crutchgait::gait

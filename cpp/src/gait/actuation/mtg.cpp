@@ -82,11 +82,11 @@ void MtgActuation::recordSample(int j, const Eigen::VectorXd& x, const Eigen::Ve
   }
 }
 
-namespace {
-
-std::string mtgPath(const std::string& name) {
+std::string mtgFilePath(const std::string& name) {
   return io::modelsDirectory() + "/mtg/" + name + ".toml";
 }
+
+namespace {
 
 /// Body height and sex of the configured subject (the MTG sets are scaled by weight x height).
 std::pair<double, Sex> strengthSubject(const GaitConfig& config) {
@@ -111,18 +111,24 @@ std::vector<biomech::MtgPair> mtgPairsFor(const GaitConfig& config, const multib
   std::vector<biomech::MtgSet> sets;
   for (const std::string& name : {first, std::string("gymnast_whole_body"), std::string("generic")}) {
     if (!sets.empty() && name == first) continue;
-    if (!std::filesystem::exists(mtgPath(name)))
+    if (!std::filesystem::exists(mtgFilePath(name)))
       throw UserError(
           "", "actuation.mtg_set", "'" + name + "'",
-          "an MTG parameter set in " + io::modelsDirectory() + "/mtg (no file " + mtgPath(name) + ")");
-    sets.push_back(biomech::loadMtgSet(mtgPath(name), scaling));
+          "an MTG parameter set in " + io::modelsDirectory() + "/mtg (no file " + mtgFilePath(name) + ")");
+    sets.push_back(biomech::loadMtgSet(mtgFilePath(name), scaling));
   }
   std::vector<const biomech::MtgSet*> priority;
   for (const auto& s : sets) priority.push_back(&s);
-  const biomech::PassiveLimitSet limits = biomech::loadPassiveLimitSet(mtgPath("passive_limits_predsim"));
+  const biomech::PassiveLimitSet limits = biomech::loadPassiveLimitSet(mtgFilePath("passive_limits_predsim"));
   std::vector<std::string> names;
   for (int i : actuated) names.push_back(model.coordinates()[i].name);
   std::vector<biomech::MtgPair> pairs = biomech::assembleMtgPairs(names, priority, &limits);
+  if (!config.actuation.passive_torques)
+    for (biomech::MtgPair& pair : pairs) {
+      pair.limits.reset();
+      pair.damping = 0.0;
+      pair.generator_passive = false;
+    }
   biomech::applyWeakness(pairs, config.actuation.weakness);
   return pairs;
 }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "crutchgait/biomech/mtg.hpp"
+#include "crutchgait/gait/actuation/passive_joints.hpp"
 #include "crutchgait/ocp/guess.hpp"
 #include "crutchgait/ocp/problem.hpp"
 
@@ -23,6 +24,7 @@ struct ActuationSetup {
   double max_torque = 300.0;             ///< N m, ideal torque bound
   std::vector<biomech::MtgPair> mtg;     ///< one per actuated coordinate (mtg)
   bool activation_dynamics = false;      ///< mtg
+  std::vector<PassiveJoint> passive;     ///< one per actuated coordinate, or none (ideal torques)
   int nq() const { return static_cast<int>(coordinates.size()); }
   int na() const { return static_cast<int>(actuated.size()); }
   const std::string& actuatedName(int k) const { return coordinates[actuated[k]]; }
@@ -59,8 +61,8 @@ struct GuessTrajectories {
 /// Sets column `name` of a phase guess to column j of `values`.
 void setGuessColumn(ocp::PhaseGuess& guess, const std::string& name, const Eigen::MatrixXd& values, int j);
 
-/// What the ideal-torque models share: their setup, the effort of ideal torques and no result columns of
-/// their own.
+/// What the ideal-torque models share: their setup, the effort of ideal torques, the passive joint
+/// torques added to them, and no result columns of their own.
 class IdealTorqueActuation {
  public:
   IdealTorqueActuation() = default;
@@ -72,6 +74,13 @@ class IdealTorqueActuation {
     for (int k = 0; k < static_cast<int>(torques.size()); ++k)
       sum += (torques[k] / s_.torque_scale) * (torques[k] / s_.torque_scale);
     return sum;
+  }
+  /// Range-limit torque plus damping of actuated coordinate k (0 without passive torques).
+  template <class S>
+  S passiveTorque(const ocp::Vector<S>& q, const ocp::Vector<S>& qd, int k) const {
+    if (s_.passive.empty()) return S(0);
+    const int i = s_.actuated[k];
+    return s_.passive[k].torque(q[i], qd[i]);
   }
   void prepareResult(GaitResult&, int) const {}
   void recordSample(int, const Eigen::VectorXd&, const Eigen::VectorXd&, const Eigen::VectorXd&,

@@ -42,6 +42,15 @@ class MtgActuation {
     return biomech::mtgTorque<S>(s_.mtg[k], activation(x, u, k), activation(x, u, s_.na() + k), q[i], qd[i])
         .total;
   }
+  /// The generators' active parts (what the effort and joint-power terms see).
+  template <class S>
+  S activeTorque(const ocp::Vector<S>& x, const ocp::Vector<S>& u, const ocp::Vector<S>& q,
+                 const ocp::Vector<S>& qd, int k) const {
+    const int i = s_.actuated[k];
+    const auto t =
+        biomech::mtgTorque<S>(s_.mtg[k], activation(x, u, k), activation(x, u, s_.na() + k), q[i], qd[i]);
+    return t.active_positive + t.active_negative;
+  }
   /// Activations squared (without activation dynamics) or excitations squared (with).
   template <class S, class Torques>
   S effort(const ocp::Vector<S>& /*x*/, const ocp::Vector<S>& u, const Torques& /*torques*/) const {
@@ -73,8 +82,12 @@ class MtgActuation {
   biomech::ActivationDynamics activation_law_;
 };
 
+/// models/mtg/<name>.toml: an MTG or passive-limit parameter set.
+std::string mtgFilePath(const std::string& name);
+
 /// The MTG pairs of a configuration's actuated coordinates: the configured set first, then the whole-body
-/// and generic sets for coordinates it lacks, PredSim's passive limit torques, and the patient's weakness.
+/// and generic sets for coordinates it lacks, PredSim's passive limit torques, and the patient's weakness
+/// (without any passive torque when actuation.passive_torques is false).
 std::vector<biomech::MtgPair> mtgPairsFor(const GaitConfig& config, const multibody::Model& model,
                                           const std::vector<int>& actuated, double body_mass);
 

@@ -30,9 +30,15 @@ class TorqueJerkActuation : public IdealTorqueActuation {
     return x.segment(2 * s_.nq(), s_.nq());
   }
   template <class S>
-  S torque(const ocp::Vector<S>& /*x*/, const ocp::Vector<S>& u, const ocp::Vector<S>& /*q*/,
-           const ocp::Vector<S>& /*qd*/, int k) const {
+  S activeTorque(const ocp::Vector<S>& /*x*/, const ocp::Vector<S>& u, const ocp::Vector<S>& /*q*/,
+                 const ocp::Vector<S>& /*qd*/, int k) const {
     return u[s_.nq() + k];
+  }
+  /// The ideal torque plus the joint's passive torque: what the joint delivers.
+  template <class S>
+  S torque(const ocp::Vector<S>& x, const ocp::Vector<S>& u, const ocp::Vector<S>& q,
+           const ocp::Vector<S>& qd, int k) const {
+    return activeTorque(x, u, q, qd, k) + passiveTorque(q, qd, k);
   }
   /// Jerks, relative to 100 rad/s^3.
   template <class S>

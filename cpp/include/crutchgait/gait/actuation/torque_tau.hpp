@@ -29,9 +29,15 @@ class TorqueTauActuation : public IdealTorqueActuation {
     return u.segment(0, s_.nq());
   }
   template <class S>
-  S torque(const ocp::Vector<S>& x, const ocp::Vector<S>& /*u*/, const ocp::Vector<S>& /*q*/,
-           const ocp::Vector<S>& /*qd*/, int k) const {
+  S activeTorque(const ocp::Vector<S>& x, const ocp::Vector<S>& /*u*/, const ocp::Vector<S>& /*q*/,
+                 const ocp::Vector<S>& /*qd*/, int k) const {
     return x[2 * s_.nq() + k];
+  }
+  /// The ideal torque plus the joint's passive torque: what the joint delivers.
+  template <class S>
+  S torque(const ocp::Vector<S>& x, const ocp::Vector<S>& u, const ocp::Vector<S>& q,
+           const ocp::Vector<S>& qd, int k) const {
+    return activeTorque(x, u, q, qd, k) + passiveTorque(q, qd, k);
   }
   /// Torque rates, relative to 10 torque scales per second.
   template <class S>
