@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 
 #: The newest result-folder layout this version reads (result.json "format_version").
-SUPPORTED_FORMAT_VERSION = 1
+SUPPORTED_FORMAT_VERSION = 2
 
 _UNIT_TO_SI = {"deg": np.pi / 180.0}
 
@@ -48,7 +48,9 @@ def _strip(name: str, suffix: str) -> str | None:
 class Result:
     """A crutch-gait result folder. Arrays are sampled at `time` [s]; angles in rad, lengths in m, forces in
     N, moments in N m; `grf[contact]` holds 'force', 'point' (centre of pressure / tip) and 'torque' as
-    (N, 3) world arrays (x forward, y up, z right)."""
+    (N, 3) world arrays (x forward, y up, z right); `body_loads[body]` the same per body the contact forces
+    act on (a foot's calcn and toes separately), as external_loads.xml applies them; `torques_actuator`
+    includes the passive joint torques, which `torques_passive` gives alone."""
 
     def __init__(self, folder: str | Path):
         self.path = Path(folder)
@@ -76,11 +78,13 @@ class Result:
         torques = self._table("torques.sto")[1]
         self.torques_id = self._suffixed(torques, "_id")
         self.torques_actuator = self._suffixed(torques, "_actuator")
+        self.torques_passive = self._suffixed(torques, "_passive")
         self.residuals = self._suffixed(torques, "_residual")
         self.activations = self._table("activations.sto", required=False)[1]
         self.mtg_components = self._table("mtg_components.sto", required=False)[1]
         self.contacts: list[dict] = list(self.metadata.get("contacts", []))
         self.grf = self._grf()
+        self.body_loads = self._body_loads()
         config_file = self.path / "config.toml"
         self.config_text = config_file.read_text() if config_file.is_file() else ""
 
@@ -111,13 +115,12 @@ class Result:
                 out[base] = values
         return out
 
-    def _grf(self) -> dict[str, dict[str, np.ndarray]]:
-        time, columns = self._table("grf.mot")
+    def _wrenches(self, file: str, names: list[str]) -> dict[str, dict[str, np.ndarray]]:
+        """force, point and torque (samples x 3) of every name from a table in external-loads layout."""
+        time, columns = self._table(file)
         if len(time) != len(self.time) or not np.array_equal(time, self.time):
-            raise ResultError(f"{self.path}: grf.mot and coordinates.mot have different time columns")
-        names = [c["name"] for c in self.contacts] or sorted(
-            {n[: -len("_force_vx")] for n in columns if n.endswith("_force_vx")}
-        )
+            raise ResultError(f"{self.path}: {file} and coordinates.mot have different time columns")
+        names = names or sorted({n[: -len("_force_vx")] for n in columns if n.endswith("_force_vx")})
         out = {}
         for name in names:
             try:
@@ -127,8 +130,17 @@ class Result:
                     "torque": np.column_stack([columns[f"{name}_torque_{a}"] for a in "xyz"]),
                 }
             except KeyError as e:
-                raise ResultError(f"{self.path}/grf.mot: contact '{name}' lacks column {e}") from None
+                raise ResultError(f"{self.path}/{file}: '{name}' lacks column {e}") from None
         return out
+
+    def _grf(self) -> dict[str, dict[str, np.ndarray]]:
+        return self._wrenches("grf.mot", [c["name"] for c in self.contacts])
+
+    def _body_loads(self) -> dict[str, dict[str, np.ndarray]]:
+        if not (self.path / "external_loads.mot").is_file():
+            return {}
+        bodies = [b for c in self.contacts for b in c.get("bodies", [])]
+        return self._wrenches("external_loads.mot", bodies)
 
     # --- metadata ----------------------------------------------------------------------------------------
     @property

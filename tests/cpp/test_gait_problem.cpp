@@ -3,6 +3,8 @@
 // still returns a complete result.
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <random>
 #include <set>
 #include <type_traits>
 
@@ -237,6 +239,30 @@ TEST_CASE("exact derivatives of the transcribed gait problem agree with finite d
     INFO(report.format());
     CHECK(report.passed());
     CHECK(report.checked_entries > 1000);
+  }
+}
+
+TEST_CASE("every objective term is non-negative at any point, adhesive contacts included") {
+  // All weights on, at random iterates within the variable bounds (whose contacts press, pull or float).
+  const auto g =
+      gait::buildGaitProblem(config("[mesh]\nintervals = 6\n[objective]\njoint_power = 1.0\njerk = 1.0\n"));
+  transcription::TranscriptionOptions options;
+  options.scaling = g->scaling;
+  transcription::Transcription nlp(g->ocp, {g->mesh}, g->guess, options);
+  const Eigen::VectorXd start = nlp.initialPoint();
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    Eigen::VectorXd x = start;
+    for (Eigen::Index i = 0; i < x.size(); ++i) {
+      const double lo = nlp.variableLower()[i], up = nlp.variableUpper()[i];
+      const double spread = 0.2 * std::max(1.0, std::abs(start[i]));
+      x[i] = std::clamp(start[i] + spread * unit(random), lo, up);
+    }
+    for (const auto& term : nlp.objectiveTerms(x.data())) {
+      CAPTURE(term.name);
+      CHECK(term.value >= 0.0);
+    }
   }
 }
 

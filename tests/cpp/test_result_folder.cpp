@@ -139,10 +139,10 @@ TEST_CASE("writeResultFolder writes every file, with OpenSim headers and the doc
   const crutchgait::multibody::Model model(r.model);
   const fs::path dir = freshDir("files");
   writeResultFolder(r, dir.string());
-  for (const char* f :
-       {"coordinates.mot", "coordinates.csv", "speeds.sto", "accelerations.sto", "states.sto", "states.csv",
-        "controls.sto", "controls.csv", "grf.mot", "grf.csv", "torques.sto", "torques.csv",
-        "external_loads.xml", "model.osim", "model.toml", "config.toml", "result.json"})
+  for (const char* f : {"coordinates.mot", "coordinates.csv", "speeds.sto", "accelerations.sto", "states.sto",
+                        "states.csv", "controls.sto", "controls.csv", "grf.mot", "grf.csv", "torques.sto",
+                        "torques.csv", "external_loads.mot", "external_loads.csv", "external_loads.xml",
+                        "model.osim", "model.toml", "config.toml", "result.json"})
     CHECK_MESSAGE(fs::is_regular_file(dir / f), f);
   CHECK_FALSE(fs::exists(dir / "activations.sto"));  // torque-driven: no MTG
 
@@ -233,12 +233,12 @@ TEST_CASE("writeResultFolder writes every file, with OpenSim headers and the doc
     CHECK(speeds.columns[1 + r.speeds.column("knee_angle_r")] == "knee_angle_r_rad_per_s");
   }
 
-  SUBCASE("external_loads.xml applies one ground-expressed force per contact to its body") {
+  SUBCASE("external_loads.xml applies one ground-expressed force per loaded body, named after it") {
     const auto doc = crutchgait::testing::XmlReader::parse(slurp(dir / "external_loads.xml"));
     const auto& loads = doc->one("ExternalLoads");
-    CHECK(loads.one("datafile").text == "grf.mot");
+    CHECK(loads.one("datafile").text == "external_loads.mot");
     const auto forces = loads.one("objects").all("ExternalForce");
-    REQUIRE(forces.size() == r.contacts.size());
+    REQUIRE(forces.size() == r.contacts.size());  // one body per synthetic contact
     std::map<std::string, std::string> body;
     for (const auto* f : forces) {
       body[f->attribute("name")] = f->one("applied_to_body").text;
@@ -248,9 +248,10 @@ TEST_CASE("writeResultFolder writes every file, with OpenSim headers and the doc
       CHECK(f->one("point_identifier").text == f->attribute("name") + "_force_p");
       CHECK(f->one("torque_identifier").text == f->attribute("name") + "_torque_");
     }
-    CHECK(body.at("foot_r") == "calcn_r");
-    CHECK(body.at("crutch_l") == "crutch_l");
-    for (const auto& [name, b] : body) CHECK(model.hasBody(b));
+    for (const auto& [name, b] : body) CHECK((name == b && model.hasBody(b)));
+    CHECK(body.count("crutch_l"));
+    const Csv table = readCsv(dir / "external_loads.csv");
+    CHECK(table.columns[1] == r.contacts[0].body_loads[0].body + "_force_vx_N");
   }
 
   SUBCASE("the model files and config read back") {
@@ -330,6 +331,28 @@ TEST_CASE("an MTG result has activations and torque components; a failed one say
   fs::remove_all(dir);
 }
 
+TEST_CASE("a converged but unphysical result is no success, in every header and in result.json") {
+  GaitResult r = syntheticGaitResult();
+  r.physics_checks = {{"no_adhesion", "largest pulling vertical force", 3.0, 1.0, "N"},
+                      {"vertical_grf_balance", "mean vertical GRF minus weight", 0.0, 0.01, "BW"}};
+  r.joint_limits = {{"ankle_angle_r", -0.8, 0.5, 0.0, 0.6}};
+  r.warnings = {"ankle_angle_r is within 1 deg of a range limit for 60 % of the cycle"};
+  const fs::path dir = freshDir("unphysical");
+  writeResultFolder(r, dir.string());
+  const Storage st = readStorage(dir / "torques.sto");
+  CHECK(st.header.at("success") == "false");
+  CHECK(st.header.at("status") == "converged but unphysical (optimal; failed: no_adhesion)");
+  const auto j = nlohmann::json::parse(slurp(dir / "result.json"));
+  CHECK(j["success"] == false);
+  CHECK(j["solver_status"] == "optimal");
+  CHECK(j["solver_converged"] == true);
+  CHECK(j["status"] == r.status());
+  CHECK(j["joint_limits"]["ankle_angle_r"]["at_upper_percent"] == doctest::Approx(60.0));
+  bool warned = false;
+  for (const auto& w : j["warnings"]) warned |= w.get<std::string>().find("ankle_angle_r") == 0;
+  CHECK(warned);
+}
+
 TEST_CASE("phase junctions are written once so OpenSim sees strictly increasing time") {
   GaitResult r = syntheticGaitResult();
   const Eigen::Index n = r.time.size();
@@ -343,8 +366,11 @@ TEST_CASE("phase junctions are written once so OpenSim sees strictly increasing 
   for (auto* s : {&r.coordinates, &r.speeds, &r.accelerations, &r.joint_torques_id, &r.joint_torques_actuator,
                   &r.residuals})
     s->values = duplicate(s->values);
-  for (auto& c : r.contacts)
+  for (auto& c : r.contacts) {
     c.force = duplicate(c.force), c.point = duplicate(c.point), c.torque = duplicate(c.torque);
+    for (auto& b : c.body_loads)
+      b.force = duplicate(b.force), b.point = duplicate(b.point), b.torque = duplicate(b.torque);
+  }
   const fs::path dir = freshDir("junction");
   writeResultFolder(r, dir.string());
   const Storage st = readStorage(dir / "coordinates.mot");

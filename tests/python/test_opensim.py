@@ -5,8 +5,12 @@ Two real (coarse, few-iteration) solves leave result folders: a 2D swing-through
 
 - every .sto/.mot of the folder parses with OpenSim's TimeSeriesTable and Storage readers, with the same
   column labels and the same values that crutchgait.load_result gives;
-- OpenSim's ExternalLoads, read from external_loads.xml, finds every GRF column of grf.mot by the
-  external-loads naming and gives back the same force, point and torque per contact;
+- OpenSim's ExternalLoads, read from external_loads.xml, finds every column of external_loads.mot by the
+  external-loads naming and gives back the same force, point and torque per body (a foot's calcn and toes
+  separately), and the bodies' loads add up to each contact's force in grf.mot;
+- OpenSim's InverseDynamicsSolver at the exact q, qdot, qddot of the result with those loads reproduces
+  torques.sto (inverse-dynamics torques and pelvis residuals) on every coordinate and every row within
+  1e-6 N m;
 - the exported model.osim loads with opensim.Model and initSystem(); with the .mot applied through
   OpenSim's own degree conversion, body origins, orientations, markers and the centre of mass in ground
   match our forward kinematics to 1e-9 at sample frames;
@@ -53,17 +57,23 @@ def _expected_columns(folder) -> dict[str, dict[str, np.ndarray]]:
     r = crutchgait.load_result(folder)
     torques = {f"{n}_id": v for n, v in r.torques_id.items()}
     torques |= {f"{n}_actuator": v for n, v in r.torques_actuator.items()}
+    torques |= {f"{n}_passive": v for n, v in r.torques_passive.items()}
     torques |= {f"{n}_residual": v for n, v in r.residuals.items()}
-    grf = {}
-    for contact, g in r.grf.items():
-        for key, prefix in (("force", "_force_v"), ("point", "_force_p"), ("torque", "_torque_")):
-            grf |= {f"{contact}{prefix}{axis}": g[key][:, a] for a, axis in enumerate("xyz")}
+
+    def wrench_columns(loads):
+        out = {}
+        for name, g in loads.items():
+            for key, prefix in (("force", "_force_v"), ("point", "_force_p"), ("torque", "_torque_")):
+                out |= {f"{name}{prefix}{axis}": g[key][:, a] for a, axis in enumerate("xyz")}
+        return out
+
     expected = {
         "coordinates.mot": r.coordinates,
         "speeds.sto": r.speeds,
         "accelerations.sto": r.accelerations,
         "torques.sto": torques,
-        "grf.mot": grf,
+        "grf.mot": wrench_columns(r.grf),
+        "external_loads.mot": wrench_columns(r.body_loads),
         "activations.sto": r.activations,
         "mtg_components.sto": r.mtg_components,
     }
@@ -154,33 +164,81 @@ def test_every_storage_file_reads_in_opensim_with_our_labels_and_values(folder):
         np.testing.assert_array_equal(_row(storage, last), values[last], err_msg=file)
 
 
-def test_grf_mot_follows_the_external_loads_layout(folder):
-    r = crutchgait.load_result(folder)
-    table = osim.TimeSeriesTable(str(folder / "grf.mot"))
-    labels = set(table.getColumnLabels())
+def _model_with_external_loads(folder):
     model = osim.Model(str(folder / "model.osim"))
     loads = osim.ExternalLoads(str(folder / "external_loads.xml"), True)
-    assert loads.getDataFileName() == "grf.mot"
-    assert sorted(loads.get(i).getName() for i in range(loads.getSize())) == sorted(r.grf)
     model.addModelComponent(loads)
-    model.initSystem()  # connects every ExternalForce to its body and its columns of grf.mot
+    return model, loads
+
+
+def test_external_loads_apply_each_body_its_own_load(folder):
+    r = crutchgait.load_result(folder)
+    labels = set(osim.TimeSeriesTable(str(folder / "external_loads.mot")).getColumnLabels())
+    model, loads = _model_with_external_loads(folder)
+    assert loads.getDataFileName() == "external_loads.mot"
+    assert sorted(loads.get(i).getName() for i in range(loads.getSize())) == sorted(r.body_loads)
+    model.initSystem()  # connects every ExternalForce to its body and its columns
     for i in range(loads.getSize()):
         force = loads.get(i)
         name = force.getName()
-        assert model.getBodySet().contains(force.get_applied_to_body())
+        assert force.get_applied_to_body() == name and model.getBodySet().contains(name)
         for identifier in (force.getForceIdentifier(), force.getPointIdentifier()):
             assert {identifier + a for a in "xyz"} <= labels
         assert {force.getTorqueIdentifier() + a for a in "xyz"} <= labels
-        scale = max(1.0, np.abs(r.grf[name]["force"]).max())
+        scale = max(1.0, np.abs(r.body_loads[name]["force"]).max())
         for k, t in enumerate(r.time):
             for key, value in (
                 ("force", force.getForceAtTime(t)),
                 ("point", force.getPointAtTime(t)),
                 ("torque", force.getTorqueAtTime(t)),
             ):
+                expected = r.body_loads[name][key][k]
                 np.testing.assert_allclose(
-                    value.to_numpy(), r.grf[name][key][k], rtol=0, atol=1e-12 * scale, err_msg=f"{name} {key}"
+                    value.to_numpy(), expected, rtol=0, atol=1e-12 * scale, err_msg=f"{name} {key}"
                 )
+    # The bodies' loads add up to each contact's force (grf.mot).
+    for contact in r.contacts:
+        total = sum(r.body_loads[b]["force"] for b in contact["bodies"])
+        np.testing.assert_allclose(total, r.grf[contact["name"]]["force"], rtol=0, atol=1e-9)
+
+
+def _speed_indices(model, state) -> dict[str, int]:
+    """Each coordinate's index in the state's generalized speeds (found by setting its speed alone)."""
+    coordinates = list(model.getCoordinateSet())
+    index = {}
+    for c in coordinates:
+        for other in coordinates:
+            other.setSpeedValue(state, 0.0)
+        c.setSpeedValue(state, 1.0)
+        index[c.getName()] = int(np.argmax(np.abs(state.getU().to_numpy())))
+    return index
+
+
+def test_opensim_inverse_dynamics_reproduces_our_torques_with_the_exported_loads(folder):
+    """OpenSim's InverseDynamicsSolver at the exact q, qdot, qddot of the result, with external_loads.xml
+    applied, gives torques.sto's inverse-dynamics torques (and pelvis residuals) on every coordinate and
+    every row."""
+    r = crutchgait.load_result(folder)
+    model, _ = _model_with_external_loads(folder)
+    state = model.initSystem()
+    coordinates = list(model.getCoordinateSet())
+    speed_index = _speed_indices(model, state)
+    solver = osim.InverseDynamicsSolver(model)
+    ours = r.torques_id | r.residuals
+    assert set(ours) == {c.getName() for c in coordinates}
+    for k, t in enumerate(r.time):
+        state.setTime(t)
+        for c in coordinates:
+            c.setValue(state, r.coordinates[c.getName()][k], False)
+            c.setSpeedValue(state, r.speeds[c.getName()][k])
+        model.realizeVelocity(state)
+        udot = osim.Vector(state.getNU(), 0.0)
+        for c in coordinates:
+            udot.set(speed_index[c.getName()], r.accelerations[c.getName()][k])
+        tau = solver.solve(state, udot).to_numpy()
+        for c in coordinates:
+            theirs, mine = tau[speed_index[c.getName()]], ours[c.getName()][k]
+            assert abs(theirs - mine) < 1e-6, f"{c.getName()} at t = {t}: OpenSim {theirs}, ours {mine}"
 
 
 def test_osim_model_with_the_motion_applied_matches_our_kinematics(folder):

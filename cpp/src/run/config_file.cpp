@@ -361,8 +361,10 @@ const std::vector<Field>& fields() {
             "Weight of the rate of vertical contact forces^2 (against impact spikes)."),
         numberField(
             "objective.foot_slip", [](auto& c) -> auto& { return c.objective.foot_slip; }, 0.0, 1e9, false,
-            "Weight of the foot spheres' slip speed^2, each weighted by its vertical force in body weights "
-            "(against stance creep of the smooth friction law)."),
+            "Weight of the foot spheres' squared slip power, (compressive vertical force in body weights x "
+            "slip "
+            "speed / friction transition speed)^2 (against stance creep of the smooth friction law; an "
+            "adhesive sphere weighs nothing, so the term is never negative)."),
         choiceField<gait::GuessType>(
             "guess.type", [](auto& c) -> auto& { return c.guess.type; }, "Initial guess of the solve."),
         stringField(

@@ -213,6 +213,11 @@ gait::GaitResult syntheticGaitResult(const SyntheticResultOptions& options) {
     for (size_t j = 0; j < pelvis.size(); ++j)
       r.residuals.values(k, static_cast<Eigen::Index>(j)) = tau(model.coordinateIndex(pelvis[j]));
   }
+  // Each synthetic contact acts on one body, so its body load is the contact's whole load.
+  for (size_t c = 0; c < sites.size(); ++c) {
+    gait::ContactTrajectory& t = r.contacts[c];
+    t.body_loads.push_back({model.bodies()[sites[c].body].name, t.force, t.point, t.torque});
+  }
 
   if (options.mtg) {
     // Flexor and extensor activations from the torque's sign, and an elastic passive component.

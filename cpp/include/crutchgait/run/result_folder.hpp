@@ -12,7 +12,7 @@ namespace crutchgait::run {
 
 /// Version of the folder layout written by writeResultFolder (result.json "format_version"). Readers refuse
 /// versions above the one they know; it goes up whenever a file, a column or a key changes meaning.
-constexpr int kResultFormatVersion = 1;
+constexpr int kResultFormatVersion = 2;
 
 /// Write every file of the result folder into `dir` (created if needed; files of the same name are
 /// replaced — choose `dir` with uniqueResultFolder). Throws std::runtime_error naming the file on a write
