@@ -17,18 +17,15 @@ Run:   python benchmarks/bench_gait.py [--only NAME ...] [--quick] [--keep DIR]
 from __future__ import annotations
 
 import argparse
-import json
-import os
 import shutil
-import subprocess
 import sys
 import tempfile
-import time
 from dataclasses import dataclass
 from pathlib import Path
 
 import crutchgait
 import numpy as np
+from solve_runner import run_config, solver_program
 
 ROOT = Path(__file__).resolve().parents[1]
 EXAMPLES = ROOT / "examples"
@@ -63,42 +60,8 @@ MATRIX = [
 ]
 
 
-def solver_program() -> str:
-    explicit = os.environ.get("CRUTCHGAIT_SOLVE")
-    if explicit:
-        return explicit
-    found = shutil.which("crutchgait-solve") or shutil.which(
-        "crutchgait-solve", path=str(Path(sys.executable).parent)
-    )
-    if not found:
-        sys.exit("bench_gait: crutchgait-solve not found (install the package, or set CRUTCHGAIT_SOLVE)")
-    return found
-
-
 def run_case(program: str, case: Case, out_root: Path) -> dict:
-    """Solves one configuration in its own process; returns result.json plus wall time and peak RSS."""
-    folder = out_root / case.name
-    log = out_root / f"{case.name}.log"
-    start = time.perf_counter()
-    with open(log, "w") as stream:
-        process = subprocess.Popen(
-            [program, str(EXAMPLES / f"{case.name}.toml"), "-o", str(folder), "--overwrite"],
-            stdout=stream,
-            stderr=subprocess.STDOUT,
-        )
-        _, exit_status, usage = os.wait4(process.pid, 0)
-    wall = time.perf_counter() - start
-    result_file = folder / "result.json"
-    if not result_file.is_file():
-        return {
-            "status": f"no result (exit {os.waitstatus_to_exitcode(exit_status)}, see {log})",
-            "wall": wall,
-        }
-    result = json.loads(result_file.read_text())
-    result["wall"] = wall
-    result["rss_mb"] = usage.ru_maxrss / 1024.0  # kB on Linux
-    result["folder"] = folder
-    return result
+    return run_config(program, EXAMPLES / f"{case.name}.toml", out_root / case.name)
 
 
 def vertical_grf(folder: Path) -> dict[str, np.ndarray]:

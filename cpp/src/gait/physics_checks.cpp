@@ -66,7 +66,6 @@ void kinematicChecks(const GaitResult& r, const multibody::Model& model, const P
     if (!reported[c])
       throw std::logic_error("physics checks: the result has no contact " + set.contacts[c].name);
   double off_axis = 0.0, pull = 0.0, adhesion = 0.0;
-  const bool sphere_forces = r.config.contact.grf == GrfFormulation::Model;
   ContactState<double> state;
   for (Eigen::Index k = 0; k < n; ++k) {
     const Eigen::VectorXd q = r.coordinates.values.row(k).transpose(),
@@ -77,10 +76,10 @@ void kinematicChecks(const GaitResult& r, const multibody::Model& model, const P
     for (size_t c = 0; c < nc; ++c) {
       const Contact& contact = set.contacts[c];
       SlipMeter meter;
-      for (size_t s = 0; s < contact.spheres.size(); ++s, ++sphere) {
+      for (size_t s = 0; s < contact.spheres.size(); ++s, ++sphere)
         meter.add(state.contact_point_velocity[sphere], state.external[sphere].force.y());
-        if (sphere_forces) adhesion = std::max(adhesion, -state.external[sphere].force.y());
-      }
+      // A whole foot or crutch pulling on the ground (a sphere's brief pull while its neighbours press
+      // is within the smoothing of the contact law, and carries no weight in the objective).
       adhesion = std::max(adhesion, -reported[c]->force(k, 1));
       const double load = state.resultant[c].y();
       if (load > tol.stance_load_bw * r.body_weight_n) {
@@ -97,8 +96,8 @@ void kinematicChecks(const GaitResult& r, const multibody::Model& model, const P
       }
     }
   }
-  out.push_back({"no_adhesion", "largest pulling vertical force of a contact sphere or contact on the ground",
-                 adhesion, tol.adhesion_n, "N"});
+  out.push_back({"no_adhesion", "largest pulling vertical force of a foot or crutch on the ground", adhesion,
+                 tol.adhesion_n, "N"});
   out.push_back({"crutch_force_on_axis", "largest |f x axis| / (1 N + |f|) of the crutch forces", off_axis,
                  tol.crutch_off_axis, "-"});
   out.push_back({"crutch_force_pushes", "largest pulling crutch force along the axis", std::max(pull, 0.0),

@@ -24,7 +24,7 @@ struct PhysicsTolerances {
   double stance_load_bw = 0.05;         ///< a contact is in stance above this vertical force [body weights]
   double torque_gap_nm = 1e-3;          ///< |tau_ID - tau_actuator| at the collocation points [N m]
   double residual_bound_excess = 1e-3;  ///< residual beyond its bound [N or N m]
-  double adhesion_n = 1.0;              ///< largest pulling vertical force of a sphere or contact [N]
+  double adhesion_n = 1.0;              ///< largest pulling vertical force of a foot or crutch [N]
   double stride_advance_m = 1e-3;       ///< |advance - stride| of a foot or crutch tip over the cycle [m]
   double joint_limit_margin_rad = M_PI / 180.0;  ///< "at a limit": within 1 degree of a bound
   double joint_limit_warning_fraction = 0.2;     ///< warn above 20 % of the cycle at a limit
