@@ -10,8 +10,9 @@ MATLAB/GPOPS-II formulation of predictive crutch gait reported (docs/sources.md)
 per crutch and ~1.1 BW under the healthy foot; three-point (60 kg) ~200 N per crutch and ~200 N on the
 feet at the same time, a little over body weight in total.
 
-Run:   python benchmarks/bench_gait.py [--only NAME ...] [--quick] [--keep DIR]
-       (--quick: the 2D cases only; --keep: leave the result folders in DIR)
+Run:   python benchmarks/bench_gait.py [--only NAME ...] [--quick] [--keep DIR] [--set KEY=VALUE ...]
+       (--quick: the 2D cases only; --keep: leave the result folders in DIR; --set: change a key of every
+       configuration, e.g. --set actuation.passive_torques=false)
 """
 
 from __future__ import annotations
@@ -20,12 +21,13 @@ import argparse
 import shutil
 import sys
 import tempfile
+import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 
 import crutchgait
 import numpy as np
-from solve_runner import run_config, solver_program
+from solve_runner import run_config, solver_program, worst_joint
 
 ROOT = Path(__file__).resolve().parents[1]
 EXAMPLES = ROOT / "examples"
@@ -60,8 +62,22 @@ MATRIX = [
 ]
 
 
-def run_case(program: str, case: Case, out_root: Path) -> dict:
-    return run_config(program, EXAMPLES / f"{case.name}.toml", out_root / case.name)
+def parse_setting(text: str) -> tuple[str, object]:
+    """'actuation.passive_torques=false' -> ('actuation.passive_torques', False) (the value read as TOML)."""
+    key, sep, value = text.partition("=")
+    if not sep or "." not in key:
+        sys.exit(f"bench_gait: --set {text!r}: expected SECTION.KEY=VALUE")
+    return key.strip(), tomllib.loads(f"v = {value.strip()}")["v"]
+
+
+def run_case(program: str, case: Case, out_root: Path, settings: dict) -> dict:
+    config = EXAMPLES / f"{case.name}.toml"
+    if settings:  # the example with some keys changed, written next to its result
+        changed = out_root / "configs" / config.name
+        changed.parent.mkdir(parents=True, exist_ok=True)
+        crutchgait.load_config(config).with_changes(settings).save(changed)
+        config = changed
+    return run_config(program, config, out_root / case.name)
 
 
 def vertical_grf(folder: Path) -> dict[str, np.ndarray]:
@@ -111,7 +127,7 @@ def print_row(case: Case, r: dict) -> None:
         f"{case.name:24s} {r['status']:>10s} {r['iterations']:5d} {r['solve_time_s']:8.1f} {target:>5s}"
         f" {time_ok:>4s} {100 * share:5.0f}% {'ok' if share <= NLP_SHARE_TARGET else 'MISS':>4s}"
         f" {r['rss_mb']:7.0f}/{case.rss_limit_mb:<5.0f} {r['objective']:9.5f}  {peaks}"
-        f"  checks {len(checks) - len(failed)}/{len(checks)}"
+        f"  checks {len(checks) - len(failed)}/{len(checks)}  at a limit: {worst_joint(r)}"
         + (f" FAILED {','.join(failed)}" if failed else "")
     )
 
@@ -121,7 +137,11 @@ def main() -> int:
     parser.add_argument("--only", nargs="*", help="configuration names (examples/<name>.toml)")
     parser.add_argument("--quick", action="store_true", help="the 2D configurations only")
     parser.add_argument("--keep", help="write the result folders here and keep them")
+    parser.add_argument(
+        "--set", action="append", default=[], metavar="KEY=VALUE", help="change a key of every configuration"
+    )
     args = parser.parse_args()
+    settings = dict(parse_setting(s) for s in args.set)
     cases = [
         c for c in MATRIX if (not args.only or c.name in args.only) and (not args.quick or "_2d" in c.name)
     ]
@@ -136,7 +156,7 @@ def main() -> int:
     )
     results = {}
     for case in cases:
-        results[case.name] = run_case(program, case, out_root)
+        results[case.name] = run_case(program, case, out_root, settings)
         print_row(case, results[case.name])
         sys.stdout.flush()
     print("\nloads against the earlier formulation's (docs/sources.md)")

@@ -21,21 +21,13 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 from grid import GRID, ITERATION_BUDGET, GridCase
-from solve_runner import run_config, solver_program
+from solve_runner import run_config, solver_program, worst_joint
 
 
 def solve_case(program: str, case: GridCase, out_root: Path) -> dict:
     config = out_root / "configs" / f"{case.name}.toml"
     config.write_text(case.toml())
     return run_config(program, config, out_root / case.name)
-
-
-def worst_joint(result: dict) -> str:
-    limits = result.get("joint_limits", {})
-    if not limits:
-        return "-"
-    name, row = max(limits.items(), key=lambda item: item[1]["at_limit_percent"])
-    return f"{name} {row['at_limit_percent']:.0f}%"
 
 
 def row_text(case: GridCase, r: dict) -> str:

@@ -44,3 +44,12 @@ def run_config(program: str, config: Path, folder: Path) -> dict:
     result["folder"] = folder
     result["exit_code"] = os.waitstatus_to_exitcode(exit_status)
     return result
+
+
+def worst_joint(result: dict) -> str:
+    """The coordinate longest within 1 degree of a range limit, with its share of the cycle."""
+    limits = result.get("joint_limits", {})
+    if not limits:
+        return "-"
+    name, row = max(limits.items(), key=lambda item: item[1]["at_limit_percent"])
+    return f"{name} {row['at_limit_percent']:.0f}%"
