@@ -1,5 +1,6 @@
 #include "crutchgait/gait/guess.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
@@ -7,6 +8,7 @@
 #include "crutchgait/biomech/human_model.hpp"
 #include "crutchgait/gait/inverse_kinematics.hpp"
 #include "crutchgait/gait/problem.hpp"
+#include "crutchgait/io/nlp_iterate_file.hpp"
 #include "crutchgait/io/storage_file.hpp"
 #include "crutchgait/multibody.hpp"
 #include "crutchgait/user_error.hpp"
@@ -247,11 +249,47 @@ double interpolate(const io::StorageTable& table, int c, double t) {
 
 }  // namespace
 
-ocp::Guess solutionGuess(const GaitProblem& g, const std::string& file) {
+namespace {
+
+std::filesystem::path resultFolder(const std::string& file) {
   std::filesystem::path folder(file);
   if (folder.filename() == "result.json") folder = folder.parent_path();
   if (!std::filesystem::is_directory(folder))
     throw UserError("", "guess.file", "'" + file + "'", "a result folder or its result.json");
+  return folder;
+}
+
+/// The variables of the forward translation, "pelvis_tx[phase, node]", in node order.
+std::vector<int> forwardTranslation(const nlp::NlpIterate& it) {
+  std::vector<int> out;
+  for (int i = 0; i < it.variableCount(); ++i)
+    if (it.variable_names[i].rfind("pelvis_tx[", 0) == 0) out.push_back(i);
+  std::sort(out.begin(), out.end(),
+            [&](int a, int b) { return it.variable_times[a] < it.variable_times[b]; });
+  return out;
+}
+
+/// The forward translation stretched from the iterate's stride onto `stride` (as solutionGuess does).
+void stretchStride(nlp::NlpIterate& it, double stride) {
+  const std::vector<int> tx = forwardTranslation(it);
+  if (tx.size() < 2) return;
+  const double front = it.x[tx.front()], old_stride = it.x[tx.back()] - front;
+  if (old_stride == stride || old_stride == 0.0) return;
+  for (int i : tx) it.x[i] = (it.x[i] - front) * stride / old_stride;
+}
+
+}  // namespace
+
+std::optional<nlp::NlpIterate> solutionIterate(const GaitProblem& g, const std::string& file) {
+  const std::filesystem::path path = resultFolder(file) / io::kNlpIterateFile;
+  if (!std::filesystem::exists(path)) return std::nullopt;
+  nlp::NlpIterate it = io::readNlpIterateFile(path.string());
+  stretchStride(it, g.config.gait.stride);
+  return it;
+}
+
+ocp::Guess solutionGuess(const GaitProblem& g, const std::string& file) {
+  const std::filesystem::path folder = resultFolder(file);
   const io::StorageTable states = io::readStorageFile((folder / "states.sto").string());
   const io::StorageTable controls = io::readStorageFile((folder / "controls.sto").string());
   // The previous cycle is stretched onto this one's duration (any mesh, any duration).
@@ -278,6 +316,11 @@ ocp::Guess solutionGuess(const GaitProblem& g, const std::string& file) {
   ocp::Guess guess;
   guess.phases.push_back(p);
   return guess;
+}
+
+std::optional<nlp::NlpIterate> initialIterate(const GaitProblem& g, const std::string& base_dir) {
+  if (g.config.guess.type != GuessType::Solution) return std::nullopt;
+  return solutionIterate(g, resolveConfigPath(g.config.guess.file, base_dir));
 }
 
 CycleMotion motionFileMotion(const GaitProblem& g, const std::string& path) {

@@ -340,6 +340,7 @@ std::unique_ptr<GaitProblem> buildGaitProblem(const GaitConfig& config, const st
   g.mesh =
       scheduleMesh(g.schedule.edges(g.pattern->meshWindows()), config.mesh.intervals, config.mesh.degree);
   g.guess = initialGuess(g, base_dir);
+  g.warm_start = initialIterate(g, base_dir);
   return owned;
 }
 

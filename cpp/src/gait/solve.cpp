@@ -140,6 +140,7 @@ GaitResult solveGait(const GaitConfig& config, const GaitSolveOptions& options) 
   solve.solver.progress_every = options.progress_every;
   solve.solver.stop_file = options.stop_file;
   solve.solver.on_iteration = options.on_iteration;
+  solve.warm_start = problem->warm_start;
   const nlp::OcpResult ocp = nlp::solveOcp(problem->ocp, {problem->mesh}, problem->guess, solve);
   return gaitResultFrom(*problem, ocp);
 }

@@ -89,15 +89,39 @@ SolveStatus mapStatus(Ipopt::ApplicationReturnStatus s) {
   }
 }
 
+void requireEntries(const Eigen::VectorXd& v, int expected, const std::string& what, const std::string& per) {
+  if (v.size() != expected)
+    throw std::invalid_argument(what + " has " + std::to_string(v.size()) + " entries, expected " +
+                                std::to_string(expected) + " (one per " + per + " of the NLP)");
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v[i]))
+      throw std::invalid_argument(what + "[" + std::to_string(i) + "] is " + std::to_string(v[i]) +
+                                  ", expected a finite number");
+}
+
+void requireNonNegative(const Eigen::VectorXd& v, const std::string& what) {
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    if (v[i] < 0.0)
+      throw std::invalid_argument(what + "[" + std::to_string(i) + "] is " + std::to_string(v[i]) +
+                                  ", expected a bound multiplier >= 0");
+}
+
+void checkDualStart(const DualStart& dual, int n, int m) {
+  requireEntries(dual.constraint_multipliers, m, "dual start: constraint multipliers", "constraint");
+  requireEntries(dual.lower_bound_multipliers, n, "dual start: lower bound multipliers", "variable");
+  requireEntries(dual.upper_bound_multipliers, n, "dual start: upper bound multipliers", "variable");
+  requireNonNegative(dual.lower_bound_multipliers, "dual start: lower bound multipliers");
+  requireNonNegative(dual.upper_bound_multipliers, "dual start: upper bound multipliers");
+}
+
 /// The adapter: forwards Ipopt's calls to the SparseNlp, times them, records iterates and history.
 class IpoptAdapter final : public Ipopt::TNLP {
  public:
   IpoptAdapter(transcription::SparseNlp& nlp, const SolverOptions& options, NlpSolution& out)
       : nlp_(nlp), options_(options), out_(out) {
     start_ = options.initial_point.size() > 0 ? options.initial_point : nlp.initialPoint();
-    if (start_.size() != nlp.variableCount())
-      throw std::invalid_argument("initial point has " + std::to_string(start_.size()) +
-                                  " entries, expected " + std::to_string(nlp.variableCount()));
+    requireEntries(start_, nlp.variableCount(), "initial point", "variable");
+    if (options.dual_start) checkDualStart(*options.dual_start, nlp.variableCount(), nlp.constraintCount());
     last_iterate_ = start_;
   }
   IpoptAdapter(const IpoptAdapter&) = delete;
@@ -127,10 +151,19 @@ class IpoptAdapter final : public Ipopt::TNLP {
     }
     return true;
   }
-  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number*, Number*, Index,
-                          bool init_lambda, Number*) override {
-    if (init_z || init_lambda) return false;  // multiplier warm start is not offered
+  // Ipopt asks for multipliers only under warm_start_init_point = yes, which solveNlp allows only with a
+  // dual start. Ipopt scales what it gets here itself (the TNLP interface is in the NLP's own units).
+  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number* z_L, Number* z_U, Index m,
+                          bool init_lambda, Number* lambda) override {
+    const std::optional<DualStart>& dual = options_.dual_start;
+    if ((init_z || init_lambda) && !dual) return false;
     if (init_x) std::copy(start_.data(), start_.data() + n, x);
+    if (init_z) {
+      std::copy(dual->lower_bound_multipliers.data(), dual->lower_bound_multipliers.data() + n, z_L);
+      std::copy(dual->upper_bound_multipliers.data(), dual->upper_bound_multipliers.data() + n, z_U);
+    }
+    if (init_lambda)
+      std::copy(dual->constraint_multipliers.data(), dual->constraint_multipliers.data() + m, lambda);
     return true;
   }
   bool get_scaling_parameters(Number& obj_scaling, bool& use_x_scaling, Index n, Number* x_scaling,
@@ -339,7 +372,28 @@ UserError rejectedOption(const std::string& name, const std::string& value) {
   return UserError("", name, value, "an Ipopt option of that name with a value of its type and range");
 }
 
+void setOptions(Ipopt::OptionsList& list, const IpoptOptions& options) {
+  for (const auto& [name, value] : options.strings())
+    if (!list.SetStringValue(name, value)) throw rejectedOption(name, "'" + value + "'");
+  for (const auto& [name, value] : options.integers())
+    if (!list.SetIntegerValue(name, value)) throw rejectedOption(name, std::to_string(value));
+  for (const auto& [name, value] : options.numbers())
+    if (!list.SetNumericValue(name, value)) throw rejectedOption(name, std::to_string(value));
+}
+
 }  // namespace
+
+IpoptOptions warmStartOptions() {
+  IpoptOptions o;
+  o.set("warm_start_init_point", "yes");
+  o.set("warm_start_bound_push", 1e-9);
+  o.set("warm_start_bound_frac", 1e-9);
+  o.set("warm_start_slack_bound_push", 1e-9);
+  o.set("warm_start_slack_bound_frac", 1e-9);
+  o.set("warm_start_mult_bound_push", 1e-9);
+  o.set("mu_init", 1e-9);
+  return o;
+}
 
 void checkLinearSolverAvailable(const std::string& linear_solver) {
   const std::string name = lower(linear_solver);
@@ -392,15 +446,17 @@ NlpSolution solveNlp(transcription::SparseNlp& nlp, const SolverOptions& options
   const bool scaled =
       nlp.variableScaling().size() > 0 || nlp.constraintScaling().size() > 0 || nlp.objectiveScaling() != 1.0;
   if (scaled) list->SetStringValue("nlp_scaling_method", "user-scaling");
-  for (const auto& [name, value] : strings)
-    if (!list->SetStringValue(name, value)) throw rejectedOption(name, "'" + value + "'");
-  for (const auto& [name, value] : options.ipopt.integers())
-    if (!list->SetIntegerValue(name, value)) throw rejectedOption(name, std::to_string(value));
-  for (const auto& [name, value] : options.ipopt.numbers())
-    if (!list->SetNumericValue(name, value)) throw rejectedOption(name, std::to_string(value));
+  if (options.dual_start) setOptions(*list, warmStartOptions());
+  setOptions(*list, options.ipopt);
   if (app->Initialize() != Ipopt::Solve_Succeeded)
     throw UserError::problem("", "ipopt options",
                              "Ipopt failed to initialize (invalid options or options file)");
+  std::string warm_start;
+  list->GetStringValue("warm_start_init_point", warm_start, "");
+  if (lower(warm_start) == "yes" && !options.dual_start)
+    throw UserError("", "warm_start_init_point", "'yes'",
+                    "'no' here: this solve has no multipliers to start from (a warm start from a solution "
+                    "gives them)");
 
   NlpSolution out;
   list->GetStringValue("linear_solver", out.linear_solver, "");

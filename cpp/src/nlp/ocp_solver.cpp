@@ -75,6 +75,7 @@ OcpResult collectResult(transcription::Transcription& tr, const NlpSolution& sol
   r.constraints = tr.constraintCount();
   r.jacobian_nonzeros = static_cast<int>(tr.jacobianRows().size());
   r.hessian_nonzeros = static_cast<int>(tr.hessianRows().size());
+  r.iterate = namedIterate(tr, solution);
   const Eigen::VectorXd& x = solution.x;
   const ocp::Problem& problem = tr.problem();
   r.objective = tr.objective(x.data());
@@ -132,10 +133,26 @@ OcpResult collectResult(transcription::Transcription& tr, const NlpSolution& sol
 OcpResult solveOcp(const ocp::Problem& problem, const std::vector<Mesh>& meshes, const ocp::Guess& guess,
                    const OcpSolveOptions& options) {
   transcription::Transcription tr(problem, meshes, guess, options.transcription);
-  if (options.solver.progress)
-    for (const auto& w : tr.warnings()) *options.solver.progress << "warning: " << w << "\n";
-  const NlpSolution solution = solveNlp(tr, options.solver);
-  return collectResult(tr, solution, options.worst_violations);
+  std::ostream* progress = options.solver.progress;
+  if (progress)
+    for (const auto& w : tr.warnings()) *progress << "warning: " << w << "\n";
+  SolverOptions solver = options.solver;
+  std::string warm_start;
+  if (options.warm_start) {
+    if (solver.initial_point.size() > 0 || solver.dual_start)
+      throw std::invalid_argument(
+          "solveOcp: a warm start and solver.initial_point or solver.dual_start given together (the warm "
+          "start sets both)");
+    WarmStart start = warmStartFrom(tr, *options.warm_start);
+    warm_start = start.describe();
+    if (progress) *progress << warm_start << "\n";
+    solver.initial_point = std::move(start.x);
+    solver.dual_start = std::move(start.dual);
+  }
+  const NlpSolution solution = solveNlp(tr, solver);
+  OcpResult result = collectResult(tr, solution, options.worst_violations);
+  result.warm_start = std::move(warm_start);
+  return result;
 }
 
 ocp::Guess guessFromSolution(const OcpResult& result, const std::vector<Mesh>& meshes) {

@@ -14,6 +14,7 @@
 
 #include "crutchgait/gait/physics_checks.hpp"
 #include "crutchgait/io/model_file.hpp"
+#include "crutchgait/io/nlp_iterate_file.hpp"
 #include "crutchgait/io/osim_export.hpp"
 #include "crutchgait/io/xml_text.hpp"
 #include "crutchgait/run/config_file.hpp"
@@ -563,6 +564,7 @@ void writeResultFolder(const GaitResult& result, const std::string& dir) {
   }
   write("model.toml", io::modelToToml(result.model), "model file");
   write("config.toml", configToToml(result.config), "configuration");
+  write(io::kNlpIterateFile, io::nlpIterateCsv(result.ocp.iterate), "NLP iterate (warm starts)");
   files.push_back("result.json");
   io::detail::writeTextFile(resultDocument(result, model, tables, files, warnings).dump(2) + "\n",
                             (root / "result.json").string(), "result metadata");

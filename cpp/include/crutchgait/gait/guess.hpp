@@ -4,9 +4,11 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "crutchgait/nlp/warm_start.hpp"
 #include "crutchgait/ocp/guess.hpp"
 
 namespace crutchgait::gait {
@@ -32,13 +34,22 @@ Eigen::VectorXd staticWeightSplit(const GaitProblem& problem, double s);
 /// torques.
 ocp::Guess guessFromMotion(const GaitProblem& problem, const CycleMotion& motion);
 
-/// A previous result (its folder or result.json), on any mesh, stretched onto this cycle's duration.
+/// A previous result (its folder or result.json), on any mesh, stretched onto this cycle's duration: the
+/// states and controls of its tables, interpolated. The primal start wherever solutionIterate maps nothing.
 ocp::Guess solutionGuess(const GaitProblem& problem, const std::string& file);
+
+/// The final NLP iterate of a previous result (the nlp_iterate.csv of its folder), its forward translation
+/// stretched onto this configuration's stride: the warm start of a solution guess (on the same mesh every
+/// value and multiplier, see nlp/warm_start.hpp). None for a folder written without the file.
+std::optional<nlp::NlpIterate> solutionIterate(const GaitProblem& problem, const std::string& file);
 
 /// A recorded motion (.mot/.sto/.csv, columns named after coordinates) preprocessed toward crutch gait.
 CycleMotion motionFileMotion(const GaitProblem& problem, const std::string& path);
 
 /// The guess the configuration asks for (guess.type: parametric, solution, motion).
 ocp::Guess initialGuess(const GaitProblem& problem, const std::string& base_dir);
+
+/// The iterate the configuration starts from: solutionIterate for guess.type = "solution", else none.
+std::optional<nlp::NlpIterate> initialIterate(const GaitProblem& problem, const std::string& base_dir);
 
 }  // namespace crutchgait::gait

@@ -16,6 +16,7 @@
 #include "crutchgait/gait/pattern.hpp"
 #include "crutchgait/gait/schedule.hpp"
 #include "crutchgait/multibody/model.hpp"
+#include "crutchgait/nlp/warm_start.hpp"
 #include "crutchgait/ocp/guess.hpp"
 #include "crutchgait/ocp/problem.hpp"
 #include "crutchgait/transcription/mesh.hpp"
@@ -69,6 +70,7 @@ class GaitProblem {
   transcription::Mesh mesh;
   transcription::ScalingOptions scaling;
   ocp::Guess guess;
+  std::optional<nlp::NlpIterate> warm_start;  ///< the previous iterate a solution guess starts from
 
   /// Declares a group's rows on the phase (and their magnitudes) and keeps it for the node function.
   void addPathGroup(PathConstraintGroup group);

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <functional>
 #include <map>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -87,6 +88,13 @@ struct Timing {
   int jacobian_evaluations = 0, hessian_evaluations = 0;
 };
 
+/// Multipliers to start Ipopt from (a warm start), in the NLP's own units (Ipopt's TNLP interface takes and
+/// returns them unscaled, whatever the scaling): one per constraint (lambda), and one per variable for its
+/// lower and upper bound (z_L, z_U, non-negative) — what NlpSolution returns.
+struct DualStart {
+  Eigen::VectorXd constraint_multipliers, lower_bound_multipliers, upper_bound_multipliers;
+};
+
 struct SolverOptions {
   IpoptOptions ipopt;
   std::ostream* progress = nullptr;  ///< progress lines every `progress_every` iterations
@@ -96,6 +104,9 @@ struct SolverOptions {
   /// Called every iteration; returning false stops the solve ("interrupted").
   std::function<bool(const IterationRecord&)> on_iteration;
   Eigen::VectorXd initial_point;  ///< overrides the NLP's initial point when non-empty
+  /// When given, Ipopt starts from these multipliers with its warm-start options (warmStartOptions) under
+  /// the pass-through options: an option set in `ipopt` wins.
+  std::optional<DualStart> dual_start;
 };
 
 struct NlpSolution {
@@ -117,7 +128,14 @@ struct NlpSolution {
 /// need libhsl.so, Pardiso libpardiso.so; others are not compiled into this Ipopt).
 void checkLinearSolverAvailable(const std::string& linear_solver);
 
-/// Throws crutchgait::UserError (key = the option's name) when Ipopt rejects an option or its value.
+/// The Ipopt options a dual start adds: start from the given point and multipliers, push them off the
+/// bounds by little, and begin with a small barrier parameter (the values and what they were measured with
+/// are in ipopt_solver.cpp).
+IpoptOptions warmStartOptions();
+
+/// Throws crutchgait::UserError (key = the option's name) when Ipopt rejects an option or its value, and
+/// std::invalid_argument when the initial point or the dual start has the wrong size or a dual start has a
+/// negative bound multiplier or a value that is not finite.
 NlpSolution solveNlp(transcription::SparseNlp& nlp, const SolverOptions& options = {});
 
 /// The version of the Ipopt library this build uses (e.g. "3.11.9").

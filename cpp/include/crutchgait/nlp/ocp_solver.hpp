@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "crutchgait/nlp/ipopt_solver.hpp"
+#include "crutchgait/nlp/warm_start.hpp"
 #include "crutchgait/ocp/guess.hpp"
 #include "crutchgait/ocp/problem.hpp"
 #include "crutchgait/transcription/transcription.hpp"
@@ -55,7 +56,9 @@ struct OcpResult {
   transcription::ScalingReport scaling;
   std::vector<std::string> warnings;
   int variables = 0, constraints = 0, jacobian_nonzeros = 0, hessian_nonzeros = 0;
-  NlpSolution nlp;  ///< raw solver output: x, multipliers, history, timing, linear solver, stop reason
+  NlpSolution nlp;         ///< raw solver output: x, multipliers, history, timing, linear solver, stop reason
+  NlpIterate iterate;      ///< the final iterate with names and node times: a later solve's warm start
+  std::string warm_start;  ///< how this solve's warm start mapped (WarmStart::describe); empty without one
   std::string summary() const;
 };
 
@@ -63,6 +66,10 @@ struct OcpSolveOptions {
   transcription::TranscriptionOptions transcription;
   SolverOptions solver;
   int worst_violations = 10;
+  /// A previous iterate to start from (warm_start.hpp says what maps): replaces the guess's values of the
+  /// entries it maps, and gives Ipopt its multipliers when it maps completely. Not together with
+  /// solver.initial_point or solver.dual_start.
+  std::optional<NlpIterate> warm_start;
 };
 
 /// `meshes`: one per phase or one for all phases.
@@ -74,7 +81,8 @@ OcpResult collectResult(transcription::Transcription& transcription, const NlpSo
                         int worst_violations = 10);
 
 /// A guess sampled from a solution at the state nodes of `meshes` (one per phase or one for all; empty =
-/// the solution's own meshes): warm starts and mesh refinement.
+/// the solution's own meshes): the primal start on another mesh (mesh refinement). On the same meshes,
+/// OcpSolveOptions::warm_start = result.iterate starts exactly at the solution, multipliers included.
 ocp::Guess guessFromSolution(const OcpResult& result, const std::vector<transcription::Mesh>& meshes = {});
 
 }  // namespace crutchgait::nlp
