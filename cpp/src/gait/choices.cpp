@@ -58,7 +58,9 @@ template <>
 const std::vector<Choice<GuessType>>& choicesOf<GuessType>() {
   static const std::vector<Choice<GuessType>> table = {
       {GuessType::Parametric, "parametric", "the built-in crutch-gait guess of the pattern"},
-      {GuessType::Solution, "solution", "a previous result folder (any mesh)"},
+      {GuessType::Solution, "solution",
+       "a previous result folder, on any mesh, duration and stride; on the same mesh it restarts from the "
+       "previous NLP iterate with its multipliers"},
       {GuessType::Motion, "motion", "a .mot/.sto/.csv motion with columns named after coordinates"}};
   return table;
 }

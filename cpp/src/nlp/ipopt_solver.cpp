@@ -383,6 +383,15 @@ void setOptions(Ipopt::OptionsList& list, const IpoptOptions& options) {
 
 }  // namespace
 
+// Measured with Ipopt 3.11.9 by restarting solves from their own final iterate (iterations of the restart):
+// - the pushes off the bounds (warm_start_bound_push/_frac, _slack_bound_push/_frac, _mult_bound_push, all
+//   set alike): the default 2D gait case 0 / 2 / 5 iterations at 1e-9 / 1e-6 / 1e-3 (Ipopt's default); the
+//   brachistochrone, Bryson-Denham and LQR test problems (10 intervals of degree 4, mu_init 1e-9) 0-2 at
+//   1e-9 and 1-4 at 1e-3. The 5 % faster gait case from the default case's iterate: 18-25 at any push.
+// - mu_init: no effect under mu_strategy adaptive (the gait layer's; the adaptive strategy takes the barrier
+//   parameter from the start's complementarity: identical iterations for mu_init 1e-9 ... 0.1); under
+//   monotone (Ipopt's default) the brachistochrone restart took 2 / 7 / 13 / 17 / 11 iterations at mu_init
+//   1e-9 / 1e-7 / 1e-5 / 1e-3 / 0.1.
 IpoptOptions warmStartOptions() {
   IpoptOptions o;
   o.set("warm_start_init_point", "yes");

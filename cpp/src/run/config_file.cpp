@@ -360,7 +360,12 @@ const std::vector<Field>& fields() {
             "guess.type", [](auto& c) -> auto& { return c.guess.type; }, "Initial guess of the solve."),
         stringField(
             "guess.file", [](auto& c) -> auto& { return c.guess.file; }, {},
-            "Result folder or result.json (solution), or motion file (motion); relative to this file."),
+            "Result folder or result.json (solution), or motion file (motion); relative to this file. A "
+            "solution guess carries the folder's final NLP iterate (nlp_iterate.csv: every variable and "
+            "multiplier): on the same mesh every value and multiplier carries over and Ipopt starts "
+            "there, its warm-start options keeping it close; on another mesh (or from a folder without "
+            "the file) the states and controls of states.sto and controls.sto, interpolated and "
+            "stretched onto this cycle's duration and stride, with Ipopt's default start."),
         numberField(
             "solver.tolerance", [](auto& c) -> auto& { return c.solver.tolerance; }, 0.0, 1.0, true,
             "Ipopt convergence tolerance."),

@@ -5,9 +5,10 @@
 //
 //   kind,name,s,value,lambda,z_L,z_U
 //   variable,t0[0],,0,,0,0
-//   variable,"pelvis_tx[0, 3]",0.0125,0.0131,,0,0
-//   constraint,"defect(pelvis_tx)[0, 3]",0.0125,-2.1e-13,0.0407,,
-//   constraint,periodic_pelvis_ty,,0,-1.3,,
+//   variable,tf[0],,1.6666666666666667,,0,0
+//   variable,"pelvis_tx[0, 3]",0.05,0.06997150103952185,,6.902787021845601e-09,2.7512677863662783e-09
+//   constraint,"defect(pelvis_tx)[0, 3]",0.05,1.3877787807814457e-17,0.06549291492081416,,
+//   constraint,periodic_pelvis_ty,,0,-1.2618342677584709,,
 //
 // kind: `variable` or `constraint`; s: the normalized time in [0, 1] of the entry's node (empty for t0, tf,
 // parameters and boundary constraints); value: x or g; lambda: the constraint's multiplier (constraints
