@@ -54,6 +54,14 @@ target_compile_definitions(crutchgait_core PUBLIC CRUTCHGAIT_VERSION="${PROJECT_
 target_compile_definitions(crutchgait_core PRIVATE HAVE_CSTDDEF)
 target_link_libraries(crutchgait_core PUBLIC Eigen3::Eigen ${CPPAD_LIB} PRIVATE PkgConfig::IPOPT)
 target_link_libraries(crutchgait_core PUBLIC tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+# SuiteSparseQR and CHOLMOD, which it builds on (the active-set diagnosis, nlp/active_set_diagnosis.hpp):
+# Debian's libsuitesparse-dev puts the headers in include/suitesparse and installs no CMake package.
+find_path(SUITESPARSE_INCLUDE_DIR SuiteSparseQR.hpp PATH_SUFFIXES suitesparse REQUIRED)
+find_library(SPQR_LIB spqr REQUIRED)
+find_library(CHOLMOD_LIB cholmod REQUIRED)
+find_library(SUITESPARSECONFIG_LIB suitesparseconfig REQUIRED)
+target_include_directories(crutchgait_core SYSTEM PRIVATE ${SUITESPARSE_INCLUDE_DIR})
+target_link_libraries(crutchgait_core PRIVATE ${SPQR_LIB} ${CHOLMOD_LIB} ${SUITESPARSECONFIG_LIB})
 
 add_executable(crutchgait-solve ${CMAKE_CURRENT_SOURCE_DIR}/cpp/src/cli/main.cpp)
 target_link_libraries(crutchgait-solve PRIVATE crutchgait_core)

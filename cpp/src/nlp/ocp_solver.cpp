@@ -112,20 +112,9 @@ OcpResult collectResult(transcription::Transcription& tr, const NlpSolution& sol
   for (std::size_t i = 0; i < problem.parameters().size(); ++i)
     r.parameters[problem.parameters()[i].name] = x[tr.parameterVariable(static_cast<int>(i))];
 
-  std::vector<Violation> all;
-  const auto consider = [&](const std::string& name, double v, double lo, double up) {
-    const double violation = std::max({lo - v, v - up, 0.0});
-    r.max_violation = std::max(r.max_violation, violation);
-    if (violation > 0.0) all.push_back({name, v, lo, up, violation});
-  };
-  for (int i = 0; i < tr.constraintCount(); ++i)
-    consider(tr.constraintName(i), g[i], tr.constraintLower()[i], tr.constraintUpper()[i]);
-  for (int i = 0; i < tr.variableCount(); ++i)
-    consider(tr.variableName(i), x[i], tr.variableLower()[i], tr.variableUpper()[i]);
-  std::sort(all.begin(), all.end(),
-            [](const Violation& a, const Violation& b) { return a.violation > b.violation; });
-  if (static_cast<int>(all.size()) > worst_violations) all.resize(std::max(worst_violations, 0));
-  r.worst_violations = std::move(all);
+  ViolationSummary violations = worstViolations(tr, x, g, worst_violations);
+  r.max_violation = violations.max_violation;
+  r.worst_violations = std::move(violations.worst);
   return r;
 }
 

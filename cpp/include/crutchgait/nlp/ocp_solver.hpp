@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "crutchgait/nlp/ipopt_solver.hpp"
+#include "crutchgait/nlp/violations.hpp"
 #include "crutchgait/ocp/guess.hpp"
 #include "crutchgait/ocp/problem.hpp"
 #include "crutchgait/transcription/transcription.hpp"
@@ -33,11 +34,6 @@ struct PhaseSolution {
   Eigen::VectorXd controlAt(double t) const;
   int stateColumn(const std::string& name) const;
   int controlColumn(const std::string& name) const;
-};
-
-struct Violation {
-  std::string name;  ///< "<name>[phase, node]" or a boundary constraint / parameter name
-  double value, lower, upper, violation;
 };
 
 struct OcpResult {
