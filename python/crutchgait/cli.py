@@ -1,7 +1,7 @@
 """The `crutchgait` command line (also `python -m crutchgait`).
 
-Exit codes: 0 success, 2 user error (bad configuration, arguments or missing files: a message, no
-traceback), 3 solver failure (`solve`)."""
+Exit codes: 0 success (`diagnose`: it ran, whatever it found), 2 user error (bad configuration, arguments
+or missing files: a message, no traceback), 3 solver failure (`solve`)."""
 
 from __future__ import annotations
 
@@ -105,6 +105,13 @@ def _check(args) -> int:
     return EXIT_OK
 
 
+def _diagnose(args) -> int:
+    from . import _core
+
+    print(_core.diagnose(str(args.path), derivatives=args.derivatives)["text"], end="")
+    return EXIT_OK
+
+
 def _load(folder: str):
     from .results import load_result
 
@@ -169,6 +176,21 @@ def build_parser() -> argparse.ArgumentParser:
     check = sub.add_parser("check", help="validate a configuration file without solving")
     check.add_argument("config", help="TOML configuration file")
     check.set_defaults(run=_check)
+
+    diagnose = sub.add_parser(
+        "diagnose",
+        help="why a configuration fails: worst violations, dependent constraints and active bounds by name",
+    )
+    diagnose.add_argument(
+        "path",
+        help="a result folder (diagnosed at its final iterate) or a configuration file (its initial guess)",
+    )
+    diagnose.add_argument(
+        "--derivatives",
+        action="store_true",
+        help="also check the exact derivatives against finite differences (dense: coarse meshes only)",
+    )
+    diagnose.set_defaults(run=_diagnose)
 
     plot = sub.add_parser("plot", help="all figures of a result folder (PNG and PDF)")
     plot.add_argument("result_dir")

@@ -20,18 +20,6 @@ MODELS = Path(__file__).resolve().parents[2] / "models"
 MTG_CONFIG = '[actuation]\ntype = "mtg"\n'
 
 
-def _solver() -> Path:
-    """The crutchgait-solve under test: $CRUTCHGAIT_SOLVE (a build tree's), else the one next to Python."""
-    if os.environ.get("CRUTCHGAIT_SOLVE"):
-        return Path(os.environ["CRUTCHGAIT_SOLVE"])
-    found = Path(sys.executable).parent / "crutchgait-solve"
-    if not found.is_file():
-        found = Path(shutil.which("crutchgait-solve") or "")
-    if not found.is_file():
-        pytest.skip("crutchgait-solve is not installed (pip install . puts it next to python)")
-    return found
-
-
 def _cmeel_prefix() -> Path:
     """The cmeel.prefix of this Python's packages (cmeel-cppad, a runtime dependency, lives there)."""
     for entry in sys.path:
@@ -41,12 +29,13 @@ def _cmeel_prefix() -> Path:
     pytest.skip("cmeel-cppad is not installed next to this Python")
 
 
-def _fake_venv(root: Path) -> tuple[Path, Path]:
-    """(program, models folder) of a venv layout: bin/crutchgait-solve, lib/python3.X/site-packages/...
-    with the packages a real one has: crutchgait's models and cmeel-cppad (linked, not copied)."""
+def _fake_venv(root: Path, solver: Path) -> tuple[Path, Path]:
+    """(program, models folder) of a venv layout: bin/crutchgait-solve (a copy of `solver`),
+    lib/python3.X/site-packages/... with the packages a real one has: crutchgait's models and cmeel-cppad
+    (linked, not copied)."""
     (root / "bin").mkdir(parents=True)
     program = root / "bin" / "crutchgait-solve"
-    shutil.copy2(_solver(), program)
+    shutil.copy2(solver, program)
     site_packages = root / "lib" / f"python3.{sys.version_info.minor}" / "site-packages"
     models = site_packages / "crutchgait" / "models"
     shutil.copytree(MODELS, models)
@@ -62,8 +51,8 @@ def _check(program: Path, config: Path, **env):
 
 
 @pytest.fixture()
-def venv(tmp_path):
-    program, models = _fake_venv(tmp_path / "venv")
+def venv(tmp_path, solve_program):
+    program, models = _fake_venv(tmp_path / "venv", solve_program)
     config = tmp_path / "mtg.toml"
     config.write_text(MTG_CONFIG)
     return program, models, config

@@ -1,8 +1,11 @@
 // crutchgait-solve: the standalone command-line program (no Python needed at run time).
 //   crutchgait-solve CONFIG [-o DIR] [--overwrite]   solve and write the result folder
 //   crutchgait-solve --check CONFIG                  validate only
+//   crutchgait-solve --diagnose RESULT_OR_CONFIG [--derivatives]
+//                                                    why it fails: violations, dependent constraints, bounds
 //   crutchgait-solve --write-reference-models DIR    regenerate the shipped model files
-// Exit codes: 0 success, 2 user error (arguments, configuration), 3 the solver did not converge.
+// Exit codes: 0 success (--diagnose: it ran, whatever it found), 2 user error (arguments, configuration),
+// 3 the solver did not converge.
 #include <cstring>
 #include <filesystem>
 #include <iostream>
@@ -13,6 +16,7 @@
 #include "crutchgait/gait/solve.hpp"
 #include "crutchgait/io/reference_models.hpp"
 #include "crutchgait/run/config_file.hpp"
+#include "crutchgait/run/diagnosis.hpp"
 #include "crutchgait/run/result_folder.hpp"
 
 namespace {
@@ -23,6 +27,7 @@ constexpr int kSolverFailure = 3;
 const char* kUsage =
     "usage: crutchgait-solve CONFIG [-o DIR] [--overwrite]\n"
     "       crutchgait-solve --check CONFIG\n"
+    "       crutchgait-solve --diagnose RESULT_OR_CONFIG [--derivatives]\n"
     "       crutchgait-solve --write-reference-models DIR\n"
     "       crutchgait-solve --version\n";
 
@@ -61,6 +66,25 @@ int solve(const std::string& config_path, std::string out, bool overwrite) {
   return result.success() ? 0 : kSolverFailure;
 }
 
+/// --diagnose RESULT_OR_CONFIG [--derivatives]: the report of run::diagnose.
+int diagnose(const std::vector<std::string>& args) {
+  std::string path;
+  crutchgait::run::DiagnoseOptions options;
+  for (size_t i = 1; i < args.size(); ++i) {
+    if (args[i] == "--derivatives")
+      options.derivatives = true;
+    else if (!args[i].empty() && args[i][0] == '-')
+      return userError("unknown option '" + args[i] + "' for --diagnose\n" + kUsage);
+    else if (path.empty())
+      path = args[i];
+    else
+      return userError("--diagnose takes one RESULT_OR_CONFIG ('" + path + "', '" + args[i] + "' given)");
+  }
+  if (path.empty()) return userError(std::string("--diagnose needs a RESULT_OR_CONFIG\n") + kUsage);
+  std::cout << crutchgait::run::diagnose(path, options).format();
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -84,6 +108,7 @@ int main(int argc, char** argv) {
                 << crutchgait::gait::nameOf(config.model.dimension) << ")\n";
       return 0;
     }
+    if (args[0] == "--diagnose") return diagnose(args);
     if (args[0] == "--write-reference-models") {
       if (args.size() != 2)
         return userError(std::string("--write-reference-models takes one DIR\n") + kUsage);

@@ -8,5 +8,6 @@ void bindUserError(pybind11::module_& m);
 void bindMultibody(pybind11::module_& m);
 void bindOcp(pybind11::module_& m);
 void bindGait(pybind11::module_& m);
+void bindDiagnosis(pybind11::module_& m);
 void bindIo(pybind11::module_& m);
 }  // namespace crutchgait::python

@@ -8,5 +8,6 @@ PYBIND11_MODULE(_core, m) {
   crutchgait::python::bindMultibody(m);
   crutchgait::python::bindOcp(m);
   crutchgait::python::bindGait(m);
+  crutchgait::python::bindDiagnosis(m);
   crutchgait::python::bindIo(m);
 }
