@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "single_threaded_blas.hpp"
+
 namespace crutchgait::nlp {
 namespace {
 
@@ -113,6 +115,7 @@ ColumnRank columnRank(const Eigen::SparseMatrix<double>& a_in, double relative_t
   findLargestColumn(a, out);
   out.tolerance = relative_tolerance * std::max(out.largest_column_norm, 1e-300);
   if (a.cols() == 0) return out;
+  useSingleThreadedBlas();
   CholmodWorkspace workspace;
   CholmodSparse matrix(a, workspace.get());
   cholmod_sparse* r = nullptr;

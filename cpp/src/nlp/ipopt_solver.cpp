@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include "crutchgait/user_error.hpp"
+#include "single_threaded_blas.hpp"
 
 namespace crutchgait::nlp {
 namespace {
@@ -363,19 +364,6 @@ void checkLinearSolverAvailable(const std::string& linear_solver) {
   throw UserError("", "linear_solver", "'" + linear_solver + "'",
                   "mumps, or ma27/ma57/ma77/ma86/ma97 with libhsl.so, or pardiso with libpardiso.so (the "
                   "solvers this Ipopt build can use)");
-}
-
-/// A multithreaded BLAS under MUMPS changes the rounding of every factorization with the thread count, so
-/// the same problem took 47 iterations on two threads and 57 on one: pin it to one thread (deterministic
-/// results; the benchmark targets are for one core). Looked up at run time because the BLAS behind Ipopt
-/// is whichever the system provides (OpenBLAS exposes the call, reference BLAS is single-threaded anyway).
-void useSingleThreadedBlas() {
-  using SetThreads = void (*)(int);
-  for (const char* symbol : {"openblas_set_num_threads", "goto_set_num_threads"})
-    if (auto set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, symbol))) {
-      set(1);
-      return;
-    }
 }
 
 NlpSolution solveNlp(transcription::SparseNlp& nlp, const SolverOptions& options) {
