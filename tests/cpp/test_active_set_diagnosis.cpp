@@ -1,6 +1,6 @@
 // The active-set diagnosis names exactly the dependent rows of a transcribed problem: a duplicated boundary
-// constraint, a constraint on fixed variables only, a path constraint that repeats an active bound; a
-// problem without one has full rank; active bounds are counted by variable.
+// constraint, a constraint on fixed variables only, a path constraint that repeats an active (or violated)
+// bound; a problem without one has full rank; active bounds are counted by variable.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -155,6 +155,22 @@ TEST_CASE("an active bound is listed, and a path constraint that repeats it depe
   REQUIRE(r.terms.size() == 1);
   CHECK(r.terms[0].name == "u[0, 5]");
   CHECK(d.format().find("u: 0 / 1 / 0") != std::string::npos);
+}
+
+TEST_CASE("a bound or inequality the point violates is active; one just inside it is not") {
+  ocp::Problem p = restToRest();
+  p.phase(0).addPathConstraint("thrust_floor", {-20.0, ocp::kInfinity},
+                               [](const auto& in) { return in.u[0]; });
+  Transcription tr(p, {Mesh::uniform(kIntervals, kDegree)}, lineGuess());
+  Eigen::VectorXd x = tr.initialPoint();
+  x[tr.controlVariable(0, 2, 0)] = -kControlLimit - 1.0;  // beyond the variable bound and the floor
+  x[tr.controlVariable(0, 7, 0)] = -20.0 + 1e-3;          // inside the floor by 1e-3 x 20: not active
+  const auto d = nlp::diagnoseActiveSet(tr, x);
+  CHECK(d.active_bounds == 1);
+  CHECK(d.active_inequalities == 1);
+  REQUIRE(d.dependent.size() == 1);
+  CHECK(d.dependent[0].name == "thrust_floor[0, 2]");
+  CHECK(d.dependent[0].kind == nlp::ActiveKind::ConstraintLower);
 }
 
 TEST_CASE("a point of the wrong size is an error") {

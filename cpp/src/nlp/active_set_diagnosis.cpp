@@ -24,10 +24,15 @@ Eigen::VectorXd scalingOrOnes(Eigen::VectorXd scaling, int size) {
   return scaling.size() == size ? scaling : Eigen::VectorXd::Ones(size);
 }
 
-/// Within the tolerance of a finite bound, in scaled units.
-bool near(double value, double bound, double scale, double tolerance) {
+/// Within the tolerance of a finite lower bound or below it, in scaled units (a violated inequality is
+/// active: Ipopt's slack for it sits on the bound).
+bool atLower(double value, double bound, double scale, double tolerance) {
   return std::isfinite(bound) &&
-         scale * std::fabs(value - bound) <= tolerance * std::max(1.0, scale * std::fabs(bound));
+         scale * (value - bound) <= tolerance * std::max(1.0, scale * std::fabs(bound));
+}
+
+bool atUpper(double value, double bound, double scale, double tolerance) {
+  return atLower(-value, -bound, scale, tolerance);
 }
 
 void checkSize(const Eigen::VectorXd& v, int expected, const std::string& what) {
@@ -61,16 +66,18 @@ std::vector<ActiveRow> activeRows(transcription::SparseNlp& nlp, const Eigen::Ve
   std::vector<ActiveRow> rows;
   for (int j = 0; j < nlp.variableCount(); ++j) {
     if (free_index[j] < 0) continue;
-    if (near(x[j], nlp.variableLower()[j], sx[j], tolerance)) rows.push_back({ActiveKind::VariableLower, j});
-    if (near(x[j], nlp.variableUpper()[j], sx[j], tolerance)) rows.push_back({ActiveKind::VariableUpper, j});
+    if (atLower(x[j], nlp.variableLower()[j], sx[j], tolerance))
+      rows.push_back({ActiveKind::VariableLower, j});
+    if (atUpper(x[j], nlp.variableUpper()[j], sx[j], tolerance))
+      rows.push_back({ActiveKind::VariableUpper, j});
   }
   for (int i = 0; i < nlp.constraintCount(); ++i) {
     const double lo = nlp.constraintLower()[i], up = nlp.constraintUpper()[i];
     if (lo == up)
       rows.push_back({ActiveKind::Equality, i});
-    else if (near(g[i], lo, sg[i], tolerance))
+    else if (atLower(g[i], lo, sg[i], tolerance))
       rows.push_back({ActiveKind::ConstraintLower, i});
-    else if (near(g[i], up, sg[i], tolerance))
+    else if (atUpper(g[i], up, sg[i], tolerance))
       rows.push_back({ActiveKind::ConstraintUpper, i});
   }
   return rows;

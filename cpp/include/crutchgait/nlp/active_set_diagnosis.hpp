@@ -1,10 +1,11 @@
 // Why an NLP is hard at a point: the rank of its active constraints. The active set at x is every equality
-// constraint, every inequality constraint within a tolerance of a bound, and every active variable bound (a
-// row of the identity); fixed variables (lower = upper) are taken out of the problem as Ipopt does by
-// default. The rows are scaled as Ipopt sees them (the NLP's constraint and variable scaling) and factorized
-// by a rank-revealing sparse QR of their transpose (SuiteSparseQR, Davis 2011): a row that is a combination
-// of earlier rows (constraints in their NLP order after the active bounds) is dependent, and Ipopt's
-// Newton systems are singular along it (Ipopt regularizes them with delta_c; Waechter & Biegler 2006).
+// constraint, every inequality constraint within a tolerance of a bound or beyond it, and every variable
+// bound within the tolerance or beyond it (a row of the identity); fixed variables (lower = upper) are taken
+// out of the problem as Ipopt does by default. The rows are scaled as Ipopt sees them (the NLP's constraint
+// and variable scaling) and factorized by a rank-revealing sparse QR of their transpose (SuiteSparseQR, Davis
+// 2011): a row that is a combination of earlier rows (constraints in their NLP order after the active bounds)
+// is dependent, and Ipopt's Newton systems are singular along it (Ipopt regularizes them with delta_c;
+// Waechter & Biegler 2006).
 #pragma once
 
 #include <Eigen/Core>
@@ -22,9 +23,9 @@ struct Multipliers {
 };
 
 struct ActiveSetOptions {
-  /// A bound is active when the scaled distance to it is at most activity_tolerance x max(1, |scaled
-  /// bound|). 1e-6: the points Ipopt ends at stay a barrier-parameter distance inside their active bounds
-  /// (mu down to its tolerance, 1e-6 to 1e-8 here).
+  /// A bound is active when the scaled value is beyond it or less than activity_tolerance x max(1, |scaled
+  /// bound|) inside it. 1e-6: the points Ipopt ends at stay a barrier-parameter distance inside their active
+  /// bounds (mu down to its tolerance, 1e-6 to 1e-8 here).
   double activity_tolerance = 1e-6;
   /// A row is dependent when its norm after the reflections of the earlier rows is at most rank_tolerance x
   /// the largest scaled row norm: 1e-9 is far above the round-off of an exact duplicate (~1e-16) and below
