@@ -21,13 +21,12 @@ import argparse
 import shutil
 import sys
 import tempfile
-import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 
 import crutchgait
 import numpy as np
-from solve_runner import run_config, solver_program, worst_joint
+from solve_runner import parse_setting, run_config, solver_program, worst_joint
 
 ROOT = Path(__file__).resolve().parents[1]
 EXAMPLES = ROOT / "examples"
@@ -60,14 +59,6 @@ MATRIX = [
     Case("two_point_2d_mtg", None, 1024),
     Case("two_point_2.5d_mtg", None, 1024),
 ]
-
-
-def parse_setting(text: str) -> tuple[str, object]:
-    """'actuation.passive_torques=false' -> ('actuation.passive_torques', False) (the value read as TOML)."""
-    key, sep, value = text.partition("=")
-    if not sep or "." not in key:
-        sys.exit(f"bench_gait: --set {text!r}: expected SECTION.KEY=VALUE")
-    return key.strip(), tomllib.loads(f"v = {value.strip()}")["v"]
 
 
 def run_case(program: str, case: Case, out_root: Path, settings: dict) -> dict:

@@ -6,7 +6,7 @@ Solves every configuration of the grid from the default guess with default setti
 non-negative) and the joint that spends the longest within 1 degree of a range limit. Then the totals: how
 many are a success (converged and physical) within the iteration budget.
 
-Run:   python benchmarks/bench_grid.py [--only SUBSTRING ...] [--ci] [--jobs N] [--keep DIR]
+Run:   python benchmarks/bench_grid.py [--only SUBSTRING ...] [--ci] [--jobs N] [--keep DIR] [--set K=V ...]
        (--ci: the rows that also run as tests; --jobs: solves at a time, default 1 — iterations do not
        depend on it, times do)
 """
@@ -20,13 +20,16 @@ import tempfile
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
+import crutchgait
 from grid import GRID, ITERATION_BUDGET, GridCase
-from solve_runner import run_config, solver_program, worst_joint
+from solve_runner import parse_setting, run_config, solver_program, worst_joint
 
 
-def solve_case(program: str, case: GridCase, out_root: Path) -> dict:
+def solve_case(program: str, case: GridCase, out_root: Path, settings: dict) -> dict:
     config = out_root / "configs" / f"{case.name}.toml"
     config.write_text(case.toml())
+    if settings:
+        crutchgait.load_config(config).with_changes(settings).save(config)
     return run_config(program, config, out_root / case.name)
 
 
@@ -48,7 +51,11 @@ def main() -> int:
     parser.add_argument("--ci", action="store_true", help="the rows that also run as tests")
     parser.add_argument("--jobs", type=int, default=1, help="solves at a time")
     parser.add_argument("--keep", help="write the result folders here and keep them")
+    parser.add_argument(
+        "--set", action="append", default=[], metavar="KEY=VALUE", help="change a key of every configuration"
+    )
     args = parser.parse_args()
+    settings = dict(parse_setting(s) for s in args.set)
     cases = [
         c for c in GRID if (not args.only or any(s in c.name for s in args.only)) and (not args.ci or c.ci)
     ]
@@ -61,7 +68,7 @@ def main() -> int:
         f" {'min term':>10s} {'longest at a limit':>24s}  failed checks"
     )
     with ThreadPoolExecutor(max_workers=max(args.jobs, 1)) as pool:
-        futures = [pool.submit(solve_case, program, c, out_root) for c in cases]
+        futures = [pool.submit(solve_case, program, c, out_root, settings) for c in cases]
         results = []
         for case, future in zip(cases, futures, strict=True):
             results.append(future.result())

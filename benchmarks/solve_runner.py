@@ -9,6 +9,7 @@ import shutil
 import subprocess
 import sys
 import time
+import tomllib
 from pathlib import Path
 
 
@@ -53,3 +54,11 @@ def worst_joint(result: dict) -> str:
         return "-"
     name, row = max(limits.items(), key=lambda item: item[1]["at_limit_percent"])
     return f"{name} {row['at_limit_percent']:.0f}%"
+
+
+def parse_setting(text: str) -> tuple[str, object]:
+    """'actuation.passive_torques=false' -> ('actuation.passive_torques', False) (the value read as TOML)."""
+    key, sep, value = text.partition("=")
+    if not sep or "." not in key:
+        sys.exit(f"--set {text!r}: expected SECTION.KEY=VALUE")
+    return key.strip(), tomllib.loads(f"v = {value.strip()}")["v"]

@@ -10,6 +10,7 @@
 
 #include "crutchgait/gait/guess.hpp"
 #include "crutchgait/gait/problem.hpp"
+#include "crutchgait/nlp/warm_start.hpp"
 #include "crutchgait/run/config_file.hpp"
 #include "crutchgait/transcription/transcription.hpp"
 #include "crutchgait/user_error.hpp"
@@ -70,16 +71,24 @@ struct Point {
   std::string description;
 };
 
-/// The transcription's start: the folder's final iterate (its tables through the solution guess) or the
-/// configuration's initial guess. (A folder that stores the NLP iterate and its multipliers themselves would
-/// give them here.)
-Point startingPoint(transcription::Transcription& tr, const Subject& subject,
-                    const gait::GaitConfig& config) {
-  if (subject.folder)
+/// The transcription's start: a folder's exact final NLP iterate with its multipliers (nlp_iterate.csv), or
+/// its tables through the solution guess (folders written before that file existed), or the
+/// configuration's initial guess.
+Point startingPoint(transcription::Transcription& tr, const Subject& subject, const gait::GaitConfig& config,
+                    const gait::GaitProblem& problem) {
+  if (!subject.folder)
     return {tr.initialPoint(), std::nullopt,
-            "the final iterate of the result folder (states.sto, controls.sto on its mesh)"};
+            "the initial guess (guess.type = \"" + gait::nameOf(config.guess.type) + "\"), not a solution"};
+  if (const auto iterate = gait::solutionIterate(problem, subject.folder->string())) {
+    const nlp::WarmStart start = nlp::warmStartFrom(tr, *iterate);
+    if (start.dual)
+      return {start.x,
+              nlp::Multipliers{start.dual->constraint_multipliers, start.dual->lower_bound_multipliers,
+                               start.dual->upper_bound_multipliers},
+              "the final iterate of the result folder, with its multipliers (nlp_iterate.csv)"};
+  }
   return {tr.initialPoint(), std::nullopt,
-          "the initial guess (guess.type = \"" + gait::nameOf(config.guess.type) + "\"), not a solution"};
+          "the final iterate of the result folder (states.sto, controls.sto on its mesh)"};
 }
 
 }  // namespace
@@ -96,7 +105,7 @@ Diagnosis diagnose(const std::string& result_or_config, const DiagnoseOptions& o
   transcription::TranscriptionOptions transcription_options;
   transcription_options.scaling = problem->scaling;
   transcription::Transcription tr(problem->ocp, {problem->mesh}, guess, transcription_options);
-  const Point point = startingPoint(tr, subject, config);
+  const Point point = startingPoint(tr, subject, config, *problem);
 
   Diagnosis d;
   d.path = result_or_config;
