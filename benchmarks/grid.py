@@ -111,7 +111,7 @@ GRID: list[GridCase] = [
     # two-point
     GridCase(WP, "torque_tau", "2d", F, "right", 0.8, 1.2, ci=True),
     GridCase(WP, "torque_tau", "2d", M, "left", 1.0, 1.4, cap=0.4),
-    GridCase(WP, "torque_tau", "2d", (1.52, 48.0, "female"), "right", 0.6, 0.9, cap=0.3, ci=True),
+    GridCase(WP, "torque_tau", "2d", (1.52, 48.0, "female"), "right", 0.6, 0.9, cap=0.3),
     GridCase(WP, "torque_jerk", "2d", (1.88, 100.0, "male"), "left", 0.7, 1.0),
     GridCase(WP, "mtg", "2d", F, "left", 0.6, 1.0, cap=0.1),
     GridCase(WP, "mtg", "2.5d", (1.78, 85.0, "male"), "right", 0.9, 1.3),

@@ -362,9 +362,9 @@ const std::vector<Field>& fields() {
         numberField(
             "objective.foot_slip", [](auto& c) -> auto& { return c.objective.foot_slip; }, 0.0, 1e9, false,
             "Weight of the foot spheres' squared slip power, (compressive vertical force in body weights x "
-            "slip "
-            "speed / friction transition speed)^2 (against stance creep of the smooth friction law; an "
-            "adhesive sphere weighs nothing, so the term is never negative)."),
+            "slip speed / friction transition speed)^2 (against stance creep of the smooth friction law; an "
+            "adhesive sphere weighs nothing, so the term is never negative). 10: a sphere carrying a tenth "
+            "of body weight then weighs its slip as a load-weighted slip of weight 1 would."),
         choiceField<gait::GuessType>(
             "guess.type", [](auto& c) -> auto& { return c.guess.type; }, "Initial guess of the solve."),
         stringField(

@@ -76,7 +76,7 @@ struct ObjectiveConfig {
   double accelerations = 1e-3;  ///< qddot^2
   double residuals = 1.0;       ///< residual actuators^2
   double grf_rate = 1e-3;       ///< rate of the vertical contact forces^2, against impact spikes
-  double foot_slip = 1.0;       ///< (compressive load x slip speed)^2 of the foot spheres, against creep
+  double foot_slip = 10.0;      ///< (compressive load x slip speed)^2 of the foot spheres, against creep
 };
 
 struct GuessConfig {
