@@ -3,11 +3,16 @@ the animation are added (unless the configuration turns them off)."""
 
 from __future__ import annotations
 
+import threading
 from pathlib import Path
 
 from . import _core
 from .config import Config, load_config, parse_config
 from .results import Result, load_result
+
+# One solve at a time per process: the engine's derivative taping (CppAD) and the linear solver (MUMPS) keep
+# process-wide state, and two solves from two threads crashed the interpreter. Parallel runs use processes.
+_SOLVE_LOCK = threading.Lock()
 
 
 def _as_config(config) -> Config:
@@ -38,14 +43,16 @@ def solve(
 
     The result folder is `output` (default: the configuration's output.folder); an existing, non-empty one
     is never replaced unless `overwrite` (a numbered sibling is made instead). A failed or interrupted
-    solve still writes its result, with its status: check `result.success` and `result.status`.
+    solve still writes its result, with its status: check `result.success` and `result.status`. Solves
+    from several threads of one process run one after the other; run processes for parallel solves.
     """
     cfg = _as_config(config)
     source = Path(cfg.source)
     base_dir = str(source.parent) if source.is_file() else "."
-    summary = _core.solve_config(
-        cfg.to_toml(), cfg.source, base_dir, "" if output is None else str(output), overwrite, progress
-    )
+    with _SOLVE_LOCK:
+        summary = _core.solve_config(
+            cfg.to_toml(), cfg.source, base_dir, "" if output is None else str(output), overwrite, progress
+        )
     result = load_result(summary["folder"])
     if cfg.output.plots if plots is None else plots:
         from .plots import plot_all

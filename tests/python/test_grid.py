@@ -2,12 +2,13 @@
 matrix, from the default guess with default settings. Each must be a success — Ipopt converged and every
 physics check passed — within the iteration budget, with every objective term non-negative.
 
-The solves run two at a time (the solver releases the GIL); `python benchmarks/bench_grid.py` runs the
-whole grid and prints it.
+The solves run two at a time, each in its own `crutchgait-solve` process (one process solves one problem at
+a time); `python benchmarks/bench_grid.py` runs the whole grid and prints it.
 """
 
 from __future__ import annotations
 
+import subprocess
 import sys
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
@@ -22,11 +23,17 @@ CASES = ci_cases()
 
 
 @pytest.fixture(scope="module")
-def results(tmp_path_factory):
+def results(tmp_path_factory, solve_program):
     root = tmp_path_factory.mktemp("grid")
 
     def solve(case):
-        return crutchgait.solve(case.toml(), root / case.name, progress=False, plots=False, animation=False)
+        config = root / f"{case.name}.toml"
+        config.write_text(case.toml())
+        folder = root / case.name
+        subprocess.run(
+            [str(solve_program), str(config), "-o", str(folder)], capture_output=True, text=True, check=False
+        )
+        return crutchgait.load_result(folder)
 
     with ThreadPoolExecutor(max_workers=2) as pool:
         return dict(zip((c.name for c in CASES), pool.map(solve, CASES), strict=True))
