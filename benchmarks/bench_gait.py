@@ -26,7 +26,7 @@ from pathlib import Path
 
 import crutchgait
 import numpy as np
-from solve_runner import parse_setting, run_config, solver_program, worst_joint
+from solve_runner import add_set_argument, parse_setting, run_config, solver_program, worst_joint
 
 ROOT = Path(__file__).resolve().parents[1]
 EXAMPLES = ROOT / "examples"
@@ -128,9 +128,7 @@ def main() -> int:
     parser.add_argument("--only", nargs="*", help="configuration names (examples/<name>.toml)")
     parser.add_argument("--quick", action="store_true", help="the 2D configurations only")
     parser.add_argument("--keep", help="write the result folders here and keep them")
-    parser.add_argument(
-        "--set", action="append", default=[], metavar="KEY=VALUE", help="change a key of every configuration"
-    )
+    add_set_argument(parser)
     args = parser.parse_args()
     settings = dict(parse_setting(s) for s in args.set)
     cases = [

@@ -22,7 +22,7 @@ from pathlib import Path
 
 import crutchgait
 from grid import GRID, ITERATION_BUDGET, GridCase
-from solve_runner import parse_setting, run_config, solver_program, worst_joint
+from solve_runner import add_set_argument, parse_setting, run_config, solver_program, worst_joint
 
 
 def solve_case(program: str, case: GridCase, out_root: Path, settings: dict) -> dict:
@@ -51,9 +51,7 @@ def main() -> int:
     parser.add_argument("--ci", action="store_true", help="the rows that also run as tests")
     parser.add_argument("--jobs", type=int, default=1, help="solves at a time")
     parser.add_argument("--keep", help="write the result folders here and keep them")
-    parser.add_argument(
-        "--set", action="append", default=[], metavar="KEY=VALUE", help="change a key of every configuration"
-    )
+    add_set_argument(parser)
     args = parser.parse_args()
     settings = dict(parse_setting(s) for s in args.set)
     cases = [

@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import re
 import shutil
 import subprocess
@@ -26,23 +25,11 @@ import tempfile
 import time
 from pathlib import Path
 
+from solve_runner import solver_program
+
 ROOT = Path(__file__).resolve().parents[1]
 EXAMPLES = ROOT / "examples"
 CASES = ["swing_through_2d", "three_point_2d", "four_point_2d", "two_point_2d"]
-
-
-def solver_program() -> str:
-    explicit = os.environ.get("CRUTCHGAIT_SOLVE")
-    if explicit:
-        return explicit
-    found = shutil.which("crutchgait-solve") or shutil.which(
-        "crutchgait-solve", path=str(Path(sys.executable).parent)
-    )
-    if not found:
-        sys.exit(
-            "bench_warm_start: crutchgait-solve not found (install the package, or set CRUTCHGAIT_SOLVE)"
-        )
-    return found
 
 
 def set_key(config: str, table: str, key: str, value: str) -> str:

@@ -62,3 +62,10 @@ def parse_setting(text: str) -> tuple[str, object]:
     if not sep or "." not in key:
         sys.exit(f"--set {text!r}: expected SECTION.KEY=VALUE")
     return key.strip(), tomllib.loads(f"v = {value.strip()}")["v"]
+
+
+def add_set_argument(parser) -> None:
+    """--set KEY=VALUE (repeatable): a key changed in every configuration a benchmark solves."""
+    parser.add_argument(
+        "--set", action="append", default=[], metavar="KEY=VALUE", help="change a key of every configuration"
+    )
