@@ -134,9 +134,9 @@ GaitResult gaitResultFrom(const GaitProblem& g, const nlp::OcpResult& ocp) {
           for (size_t j = 0; j < g.actuated.size(); ++j) {
             r.joint_torques_id.values(k, j) = tau[g.actuated[j]];
             const int i = static_cast<int>(j);
-            r.joint_torques_actuator.values(k, j) = a.torque(x, uk, q, qd, i);
-            r.joint_torques_passive.values(k, j) =
-                a.torque(x, uk, q, qd, i) - a.activeTorque(x, uk, q, qd, i);
+            const double joint = a.torque(x, uk, q, qd, i);
+            r.joint_torques_actuator.values(k, j) = joint;
+            r.joint_torques_passive.values(k, j) = joint - a.activeTorque(x, uk, q, qd, i);
           }
           a.recordSample(k, x, uk, q, qd, r);
         },
@@ -147,10 +147,9 @@ GaitResult gaitResultFrom(const GaitProblem& g, const nlp::OcpResult& ocp) {
       r.contacts[c].force.row(k) = w.force.transpose();
       r.contacts[c].point.row(k) = w.point.transpose();
       r.contacts[c].torque.row(k) = w.torque.transpose();
-      const std::vector<int> bodies = contactBodies(g.contacts.contacts[c]);
-      for (size_t b = 0; b < bodies.size(); ++b) {
-        const ContactWrench part = contactWrenchOnBody(g.contacts, static_cast<int>(c), bodies[b], contact);
-        BodyLoad& load = r.contacts[c].body_loads[b];
+      for (BodyLoad& load : r.contacts[c].body_loads) {
+        const ContactWrench part =
+            contactWrenchOnBody(g.contacts, static_cast<int>(c), m.bodyIndex(load.body), contact);
         load.force.row(k) = part.force.transpose();
         load.point.row(k) = part.point.transpose();
         load.torque.row(k) = part.torque.transpose();
