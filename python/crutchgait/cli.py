@@ -72,6 +72,13 @@ def _solve(args) -> int:
         animation=False if args.no_animation else None,
     )
     m = result.metadata
+    if len(result.stages) > 1:
+        print("solves of this run:")
+        for s in result.stages:
+            print(
+                f"  {s['name']} (speed {s['speed']:g} m/s, stride {s['stride']:g} m): "
+                f"{s['iterations']} of {s['iteration_limit']} iterations, {s['status']}"
+            )
     print(
         f"status: {result.status} after {m['iterations']} iterations, {m['solve_time_s']:.1f} s "
         f"(NLP evaluation {m['nlp_evaluation_time_s']:.1f} s)"

@@ -156,6 +156,12 @@ class Result:
         return int(self.metadata["iterations"])
 
     @property
+    def stages(self) -> list[dict]:
+        """Every solve of the run in order: the direct solve, then a continuation's neighbour and steps (name,
+        speed, stride, weight-bearing limits, iterations, status, success, warm start)."""
+        return list(self.metadata.get("stages", []))
+
+    @property
     def objective(self) -> float:
         return float(self.metadata["objective"])
 

@@ -43,8 +43,10 @@ std::string baseDir(const std::string& config_path) {
 }
 
 void printSummary(const crutchgait::gait::GaitResult& r, const std::string& folder) {
-  std::cout << "\nstatus: " << r.status() << " after " << r.ocp.iterations << " iterations, "
-            << r.ocp.nlp.timing.total << " s (NLP evaluation " << r.ocp.nlp.timing.nlp_evaluation << " s)\n";
+  if (r.stages.size() > 1)
+    std::cout << "\nsolves of this run:\n" << crutchgait::gait::describeStages(r.stages);
+  std::cout << "\nstatus: " << r.status() << " after " << r.totalIterations() << " iterations, "
+            << r.totalSolveSeconds() << " s (NLP evaluation " << r.ocp.nlp.timing.nlp_evaluation << " s)\n";
   std::cout << "objective " << r.ocp.objective << " =";
   for (const auto& t : r.ocp.objective_terms) std::cout << " " << t.name << " " << t.value;
   std::cout << "\npeak vertical force [body weights]:";

@@ -68,6 +68,17 @@ const std::vector<Choice<GuessType>>& choicesOf<GuessType>() {
 }
 
 template <>
+const std::vector<Choice<ContinuationMode>>& choicesOf<ContinuationMode>() {
+  static const std::vector<Choice<ContinuationMode>> table = {
+      {ContinuationMode::Auto, "auto",
+       "the direct solve; when it is no success within solver.direct_iterations, the easier neighbour (the "
+       "reference speed, stride and weight-bearing limits) and steps toward the target, each warm-started "
+       "from the last with primal and dual values"},
+      {ContinuationMode::Off, "off", "the direct solve only"}};
+  return table;
+}
+
+template <>
 const std::vector<Choice<ContactKind>>& choicesOf<ContactKind>() {
   static const std::vector<Choice<ContactKind>> table = {
       {ContactKind::Foot, "foot", "contact spheres of a foot"},

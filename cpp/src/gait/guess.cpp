@@ -269,7 +269,8 @@ std::vector<int> forwardTranslation(const nlp::NlpIterate& it) {
   return out;
 }
 
-/// The forward translation stretched from the iterate's stride onto `stride` (as solutionGuess does).
+}  // namespace
+
 void stretchStride(nlp::NlpIterate& it, double stride) {
   const std::vector<int> tx = forwardTranslation(it);
   if (tx.size() < 2) return;
@@ -277,8 +278,6 @@ void stretchStride(nlp::NlpIterate& it, double stride) {
   if (old_stride == stride || old_stride == 0.0) return;
   for (int i : tx) it.x[i] = (it.x[i] - front) * stride / old_stride;
 }
-
-}  // namespace
 
 std::optional<nlp::NlpIterate> solutionIterate(const GaitProblem& g, const std::string& file) {
   const std::filesystem::path path = resultFolder(file) / io::kNlpIterateFile;

@@ -25,4 +25,18 @@ std::string GaitResult::status() const {
   return "converged but unphysical (" + ocp.status_text + "; failed: " + failed + ")";
 }
 
+int GaitResult::totalIterations() const {
+  if (stages.empty()) return ocp.iterations;
+  int n = 0;
+  for (const SolveStage& s : stages) n += s.iterations;
+  return n;
+}
+
+double GaitResult::totalSolveSeconds() const {
+  if (stages.empty()) return ocp.nlp.timing.total;
+  double t = 0.0;
+  for (const SolveStage& s : stages) t += s.seconds;
+  return t;
+}
+
 }  // namespace crutchgait::gait

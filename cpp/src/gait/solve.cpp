@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cppad/configure.hpp>
 
+#include "crutchgait/gait/continuation.hpp"
+#include "crutchgait/gait/guess.hpp"
 #include "crutchgait/gait/physics_checks.hpp"
 #include "crutchgait/multibody.hpp"
 
@@ -164,18 +166,106 @@ GaitResult gaitResultFrom(const GaitProblem& g, const nlp::OcpResult& ocp) {
   return r;
 }
 
-GaitResult solveGait(const GaitConfig& config, const GaitSolveOptions& options) {
-  const std::unique_ptr<GaitProblem> problem = buildGaitProblem(config, options.base_dir);
+namespace {
+
+/// One solve of a run: its problem, its result and its record.
+struct StageRun {
+  std::unique_ptr<GaitProblem> problem;
+  GaitResult result;
+  SolveStage stage;
+};
+
+bool interrupted(const StageRun& s) {
+  return s.result.ocp.status == nlp::SolveStatus::Interrupted;
+}
+
+/// Solves `config` once, within `stage.iteration_limit` iterations; from `warm_start` when given (a
+/// continuation stage), else from the configuration's own guess.
+StageRun runStage(const GaitConfig& config, SolveStage stage,
+                  const std::optional<nlp::NlpIterate>& warm_start, const GaitSolveOptions& options) {
+  StageRun run;
+  run.problem = buildGaitProblem(config, options.base_dir);
   nlp::OcpSolveOptions solve;
-  solve.transcription.scaling = problem->scaling;
+  solve.transcription.scaling = run.problem->scaling;
   solve.solver.ipopt = ipoptOptionsFor(config);
+  solve.solver.ipopt.set("max_iter", stage.iteration_limit);
   solve.solver.progress = options.progress;
   solve.solver.progress_every = options.progress_every;
   solve.solver.stop_file = options.stop_file;
   solve.solver.on_iteration = options.on_iteration;
-  solve.warm_start = problem->warm_start;
-  const nlp::OcpResult ocp = nlp::solveOcp(problem->ocp, {problem->mesh}, problem->guess, solve);
-  return gaitResultFrom(*problem, ocp);
+  solve.warm_start = warm_start ? warm_start : run.problem->warm_start;
+  const nlp::OcpResult ocp = nlp::solveOcp(run.problem->ocp, {run.problem->mesh}, run.problem->guess, solve);
+  run.result = gaitResultFrom(*run.problem, ocp);
+  stage.iterations = ocp.iterations;
+  stage.seconds = ocp.nlp.timing.total;
+  stage.status = run.result.status();
+  stage.success = run.result.success();
+  stage.warm_start = warm_start ? ocp.warm_start : "";
+  run.stage = std::move(stage);
+  return run;
+}
+
+void announce(const GaitSolveOptions& options, const SolveStage& s, const std::string& why) {
+  if (!options.progress) return;
+  *options.progress << "\n"
+                    << why << "\ncontinuation " << s.name << ": speed " << s.speed << " m/s, stride "
+                    << s.stride << " m, injured foot " << s.injured_foot_min << "-" << s.injured_foot_max
+                    << " BW, at most " << s.iteration_limit << " iterations\n";
+}
+
+std::string stageName(size_t k, size_t stages) {
+  return k == 0 ? "neighbour" : "step " + std::to_string(k) + " of " + std::to_string(stages - 1);
+}
+
+}  // namespace
+
+GaitResult solveGait(const GaitConfig& config, const GaitSolveOptions& options) {
+  const int budget = config.solver.max_iterations;
+  const bool automatic = config.solver.continuation == ContinuationMode::Auto;
+  const std::vector<GaitConfig> path = automatic ? continuationPath(config) : std::vector<GaitConfig>{};
+  // Without an easier neighbour there is nothing to turn to: the direct solve gets the whole budget.
+  const int direct_limit = path.empty() ? budget : std::min(budget, config.solver.direct_iterations);
+  StageRun direct = runStage(config, stageOf(config, "direct", direct_limit), std::nullopt, options);
+  std::vector<SolveStage> stages{direct.stage};
+  if (path.empty() || direct.result.success() || interrupted(direct)) {
+    direct.result.stages = stages;
+    return direct.result;
+  }
+  // The direct solve stalled or ended unphysical: from the easier neighbour toward the target.
+  int used = direct.stage.iterations;
+  std::optional<nlp::NlpIterate> previous;
+  std::optional<StageRun> last;
+  std::string why = "direct solve: " + direct.stage.status + "; turning to continuation";
+  for (size_t k = 0; k < path.size() && used < budget; ++k) {
+    const bool target = k + 1 == path.size();
+    GaitConfig stage_config = path[k];
+    if (!target)
+      stage_config.solver.tolerance = std::max(stage_config.solver.tolerance, kIntermediateTolerance);
+    SolveStage stage = stageOf(stage_config, stageName(k, path.size()), budget - used);
+    announce(options, stage, why);
+    why.clear();
+    if (previous) stretchStride(*previous, path[k].gait.stride);
+    StageRun run = runStage(stage_config, std::move(stage), previous, options);
+    used += run.stage.iterations;
+    stages.push_back(run.stage);
+    const bool stop = interrupted(run) || !run.result.ocp.success;  // a stage that did not converge ends it
+    previous = run.result.ocp.iterate;
+    last = std::move(run);
+    if (stop) break;
+  }
+  const bool reached = last && stages.size() == path.size() + 1 && last->result.success();
+  GaitResult result = reached ? std::move(last->result) : std::move(direct.result);
+  if (!reached) {
+    if (last && interrupted(*last)) {  // the user's stop ends the run, whichever stage it reached
+      result.ocp.status = last->result.ocp.status;
+      result.ocp.status_text = last->result.ocp.status_text;
+      result.ocp.success = false;
+    }
+    result.warnings.push_back("continuation did not reach a success: " + stages.back().name + " " +
+                              stages.back().status + "; the result is the direct solve's");
+  }
+  result.stages = std::move(stages);
+  return result;
 }
 
 }  // namespace crutchgait::gait

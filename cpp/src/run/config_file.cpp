@@ -380,7 +380,17 @@ const std::vector<Field>& fields() {
             "Ipopt convergence tolerance."),
         integerField(
             "solver.max_iterations", [](auto& c) -> auto& { return c.solver.max_iterations; }, 0, 1000000,
-            "Ipopt iteration limit."),
+            "Ipopt iteration limit of the whole run, every continuation stage included."),
+        choiceField<gait::ContinuationMode>(
+            "solver.continuation", [](auto& c) -> auto& { return c.solver.continuation; },
+            "What the run does when the direct solve is no success (not converged, or unphysical)."),
+        integerField(
+            "solver.direct_iterations", [](auto& c) -> auto& { return c.solver.direct_iterations; }, 1,
+            1000000,
+            "With continuation = auto: the iterations the direct solve may take before the run turns to "
+            "continuation (a direct solve that has not converged by then is taken as stalled). A "
+            "configuration at the reference speed, stride and weight-bearing limits has no easier neighbour: "
+            "its direct solve may take every iteration."),
         stringField(
             "solver.linear_solver", [](auto& c) -> auto& { return c.solver.linear_solver; }, linear_solvers,
             "Ipopt linear solver; one that is not available is an error."),

@@ -441,6 +441,24 @@ Json physicsChecksJson(const GaitResult& r) {
   return out;
 }
 
+/// Every solve of the run, in order (the direct solve, a continuation's stages).
+Json stagesJson(const GaitResult& r) {
+  Json out = Json::array();
+  for (const gait::SolveStage& s : r.stages)
+    out.push_back({{"name", s.name},
+                   {"speed", number(s.speed)},
+                   {"stride", number(s.stride)},
+                   {"injured_foot_max", number(s.injured_foot_max)},
+                   {"injured_foot_min", number(s.injured_foot_min)},
+                   {"iteration_limit", s.iteration_limit},
+                   {"iterations", s.iterations},
+                   {"solve_time_s", s.seconds},
+                   {"status", s.status},
+                   {"success", s.success},
+                   {"warm_start", s.warm_start}});
+  return out;
+}
+
 /// Per coordinate: its bounds and the share of the cycle spent within the margin of each [degrees, %].
 Json jointLimitsJson(const GaitResult& r) {
   Json out = Json::object();
@@ -480,11 +498,12 @@ Json resultDocument(const GaitResult& r, const multibody::Model& model, const st
           {"status", r.status()},
           {"solver_status", r.ocp.status_text},
           {"solver_converged", r.ocp.success},
-          {"iterations", r.ocp.iterations},
+          {"iterations", r.totalIterations()},
           {"objective", number(r.ocp.objective)},
           {"objective_terms", terms},
           {"max_violation", number(r.ocp.max_violation)},
-          {"solve_time_s", r.ocp.nlp.timing.total},
+          {"solve_time_s", r.totalSolveSeconds()},
+          {"stages", stagesJson(r)},
           {"nlp_evaluation_time_s", r.ocp.nlp.timing.nlp_evaluation},
           {"solver_time_s", r.ocp.nlp.timing.solver},
           {"body_weight_n", r.body_weight_n},

@@ -24,6 +24,8 @@ enum class WeightBearingMode { Bounded, Free };
 enum class GrfFormulation { Model, Controls };
 enum class Periodicity { Full, Relaxed };
 enum class GuessType { Parametric, Solution, Motion };
+/// auto: the direct solve, and a continuation when it is no success; off: the direct solve only.
+enum class ContinuationMode { Auto, Off };
 enum class ContactKind { Foot, Crutch };
 enum class ContactRole { Healthy, Injured, Crutch };
 using biomech::Dimension;

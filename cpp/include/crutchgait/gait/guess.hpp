@@ -43,6 +43,10 @@ ocp::Guess solutionGuess(const GaitProblem& problem, const std::string& file);
 /// value and multiplier, see nlp/warm_start.hpp). None for a folder written without the file.
 std::optional<nlp::NlpIterate> solutionIterate(const GaitProblem& problem, const std::string& file);
 
+/// The iterate's forward translation stretched from its own stride onto `stride` (a neighbour's iterate as
+/// the start of another stride).
+void stretchStride(nlp::NlpIterate& iterate, double stride);
+
 /// A recorded motion (.mot/.sto/.csv, columns named after coordinates) preprocessed toward crutch gait.
 CycleMotion motionFileMotion(const GaitProblem& problem, const std::string& path);
 

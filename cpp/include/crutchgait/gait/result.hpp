@@ -10,6 +10,7 @@
 
 #include "crutchgait/gait/choices.hpp"
 #include "crutchgait/gait/config.hpp"
+#include "crutchgait/gait/continuation.hpp"
 #include "crutchgait/gait/physics_check.hpp"
 #include "crutchgait/multibody/model.hpp"
 #include "crutchgait/nlp/ocp_solver.hpp"
@@ -69,6 +70,12 @@ struct GaitResult {
   std::vector<PhysicsCheck> physics_checks;  ///< every check, evaluated on every written sample
   std::vector<JointLimitTime> joint_limits;  ///< per actuated rotational coordinate
   std::vector<std::string> warnings;         ///< e.g. a joint held at its range limit
+  /// Every solve the run made (the direct solve, and a continuation's stages); the result is the last
+  /// stage's when it is a success, the direct solve's otherwise. Empty for a result built from an OCP
+  /// result alone (gaitResultFrom).
+  std::vector<SolveStage> stages;
+  int totalIterations() const;       ///< over every stage (what solver.max_iterations limits)
+  double totalSolveSeconds() const;  ///< over every stage
 
   /// Ipopt converged and every physics check passed.
   bool success() const;
