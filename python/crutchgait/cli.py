@@ -3,7 +3,8 @@
 Exit codes: 0 success (`diagnose`: it ran, whatever it found), 2 user error (bad configuration, arguments
 or missing files: a message, no traceback), 3 no success (`solve`): the solver did not converge, or it
 converged to a result that fails a physics check (the result folder is written either way, with its
-status)."""
+status); and 3 when SIGINT or SIGTERM interrupted the command (`solve` still writes its result folder,
+status "interrupted"; a second signal ends the program at once)."""
 
 from __future__ import annotations
 
@@ -61,6 +62,11 @@ def _demo(args) -> int:
     return EXIT_OK
 
 
+def _num(value, spec: str) -> str:
+    """A number of result.json in `spec`; null (what NaN and infinities are written as) reads "nan"."""
+    return "nan" if value is None else format(value, spec)
+
+
 def _solve(args) -> int:
     from .solve import solve
 
@@ -70,29 +76,34 @@ def _solve(args) -> int:
         overwrite=args.overwrite,
         plots=False if args.no_plots else None,
         animation=False if args.no_animation else None,
+        stop_file=args.stop_file,
     )
+    _print_summary(result)
+    return EXIT_OK if result.success else EXIT_SOLVER_FAILURE
+
+
+def _print_summary(result) -> None:
     m = result.metadata
     if len(result.stages) > 1:
         print("solves of this run:")
         for s in result.stages:
             print(
-                f"  {s['name']} (speed {s['speed']:g} m/s, stride {s['stride']:g} m): "
+                f"  {s['name']} (speed {_num(s['speed'], 'g')} m/s, stride {_num(s['stride'], 'g')} m): "
                 f"{s['iterations']} of {s['iteration_limit']} iterations, {s['status']}"
             )
     print(
-        f"status: {result.status} after {m['iterations']} iterations, {m['solve_time_s']:.1f} s "
-        f"(NLP evaluation {m['nlp_evaluation_time_s']:.1f} s)"
+        f"status: {result.status} after {m['iterations']} iterations, {_num(m['solve_time_s'], '.1f')} s "
+        f"(NLP evaluation {_num(m['nlp_evaluation_time_s'], '.1f')} s)"
     )
     print(
-        "objective "
-        + f"{m['objective']:.6g} = "
-        + ", ".join(f"{k} {v:.4g}" for k, v in m["objective_terms"].items())
+        f"objective {_num(m['objective'], '.6g')} = "
+        + ", ".join(f"{k} {_num(v, '.4g')}" for k, v in m["objective_terms"].items())
     )
     peaks = m.get("peaks", {})
     if peaks:
         print(
             "peak vertical force [body weights]: "
-            + ", ".join(f"{k} {v['vertical_bw']:.2f}" for k, v in peaks.items())
+            + ", ".join(f"{k} {_num(v['vertical_bw'], '.2f')}" for k, v in peaks.items())
         )
     checks = result.physics_checks
     failed = [c for c in checks.values() if not c["passed"]]
@@ -101,17 +112,21 @@ def _solve(args) -> int:
     elif failed:
         print(f"{len(failed)} of {len(checks)} physics checks failed:")
         for c in failed:
-            print(f"  {c['name']} = {c['value']:.3g} {c['unit']} > {c['limit']:.3g} ({c['meaning']})")
+            print(
+                f"  {c['name']} = {_num(c['value'], '.3g')} {c['unit']} > {_num(c['limit'], '.3g')} "
+                f"({c['meaning']})"
+            )
     for warning in m.get("warnings", []):
         print(f"warning: {warning}")
+    if m.get("not_written"):
+        print("not written: " + ", ".join(m["not_written"]))
     print(f"result: {result.path}")
-    return EXIT_OK if result.success else EXIT_SOLVER_FAILURE
 
 
 def _check(args) -> int:
-    from .config import load_config
+    from .solve import check
 
-    config = load_config(args.config)
+    config = check(args.config)
     print(f"OK: {config.summary()}")
     return EXIT_OK
 
@@ -183,9 +198,17 @@ def build_parser() -> argparse.ArgumentParser:
     solve.add_argument("--overwrite", action="store_true", help="replace an existing result folder")
     solve.add_argument("--no-plots", action="store_true", help="do not write the plots")
     solve.add_argument("--no-animation", action="store_true", help="do not write the animation")
+    solve.add_argument(
+        "--stop-file",
+        help="stop cleanly when this file appears, as Ctrl-C does (default: the configuration's "
+        "solver.stop_file)",
+    )
     solve.set_defaults(run=_solve)
-    check = sub.add_parser("check", help="validate a configuration file without solving")
-    check.add_argument("config", help="TOML configuration file")
+    check = sub.add_parser(
+        "check",
+        help="validate a configuration and every file and option a solve of it uses, without solving",
+    )
+    check.add_argument("config", help="a configuration file (TOML), or a result folder or its result.json")
     check.set_defaults(run=_check)
 
     diagnose = sub.add_parser(
@@ -230,10 +253,12 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv=None) -> int:
     args = build_parser().parse_args(argv)  # argparse itself exits with 2 on bad arguments
     from . import ModelError
+    from .interruption import interruption_in, signal_name, stop_on_signals
     from .results import ResultError
 
     try:
-        return args.run(args)
+        with stop_on_signals():
+            return args.run(args)
     except (
         UserError,
         ResultError,
@@ -243,6 +268,12 @@ def main(argv=None) -> int:
     ) as e:
         print(f"crutchgait {args.command}: error: {e}", file=sys.stderr)
         return EXIT_USER_ERROR
+    except BaseException as e:  # a signal, also one that reached here wrapped in another exception
+        stop = interruption_in(e)
+        if stop is None:
+            raise
+        print(f"crutchgait {args.command}: interrupted ({signal_name(stop)})", file=sys.stderr)
+        return EXIT_SOLVER_FAILURE
 
 
 if __name__ == "__main__":

@@ -3,11 +3,13 @@ the animation are added (unless the configuration turns them off)."""
 
 from __future__ import annotations
 
+import json
 import threading
 from pathlib import Path
 
 from . import _core
 from .config import Config, load_config, parse_config
+from .interruption import record_interruption, run_steps
 from .results import Result, load_result
 
 # One solve at a time per process: the engine's derivative taping (CppAD) and the linear solver (MUMPS) keep
@@ -15,19 +17,55 @@ from .results import Result, load_result
 _SOLVE_LOCK = threading.Lock()
 
 
+def _is_toml_text(text: str) -> bool:
+    """TOML text rather than a file name: several lines, or one `key = value` line that names no file."""
+    if "\n" in text:
+        return True
+    return "=" in text and Path(text).suffix not in (".toml", ".json") and not Path(text).exists()
+
+
+def _result_json_config(path: Path) -> Path:
+    """The config.toml beside a result.json; a .json file that is no result is a UserError."""
+    try:
+        meta = json.loads(path.read_text()) if path.is_file() else None
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError):
+        meta = None
+    if not isinstance(meta, dict) or "format_version" not in meta or "config" not in meta:
+        raise _core.UserError(
+            f"{path}: expected a configuration (.toml), a result folder or its result.json (with "
+            "format_version and config)"
+        )
+    return path.parent / "config.toml"
+
+
 def _as_config(config) -> Config:
     if isinstance(config, Config):
         return config
     text = str(config)
-    if "\n" in text or "=" in text:
+    if _is_toml_text(text):
         return parse_config(text)
     path = Path(text)
     # A past run re-runs exactly from its folder or its result.json: the config.toml written next to them.
     if path.is_dir():
         path = path / "config.toml"
     elif path.suffix == ".json":
-        path = path.parent / "config.toml"
+        path = _result_json_config(path)
     return load_config(path)
+
+
+def _base_dir(cfg: Config) -> str:
+    """The folder the configuration's relative files are relative to."""
+    source = Path(cfg.source)
+    return str(source.parent) if source.is_file() else "."
+
+
+def check(config) -> Config:
+    """Validate a configuration (as `solve` takes it) and everything a solve of it reads (model, MTG and
+    guess files) and uses (Ipopt options, the linear solver), without solving; a UserError names the file,
+    the key and what was expected."""
+    cfg = _as_config(config)
+    _core.check_config(cfg.to_toml(), cfg.source, _base_dir(cfg))
+    return cfg
 
 
 def solve(
@@ -38,29 +76,54 @@ def solve(
     progress: bool = True,
     plots: bool | None = None,
     animation: bool | None = None,
+    stop_file: str | Path | None = None,
 ) -> Result:
     """Solve a configuration (a Config, a file path, or TOML text) and return its result.
 
-    The result folder is `output` (default: the configuration's output.folder); an existing, non-empty one
-    is never replaced unless `overwrite` (a numbered sibling is made instead). A failed or interrupted
-    solve still writes its result, with its status: check `result.success` and `result.status`. Solves
-    from several threads of one process run one after the other; run processes for parallel solves.
+    The result folder is `output` (default: the configuration's output.folder), claimed before the solve;
+    an existing, non-empty one is never replaced unless `overwrite` (which empties it first; otherwise a
+    numbered sibling is made). A failed or interrupted solve still writes its result, with its status:
+    check `result.success` and `result.status`. SIGINT, SIGTERM or `stop_file` appearing (default: the
+    configuration's solver.stop_file) interrupt it: the folder is written from the current iterate, without
+    plots or animation, and result.json lists them under "not_written"; so does a Ctrl-C during the plots or
+    the animation, whose half-written files are removed. Solves from several threads of one process run one
+    after the other; run processes for parallel solves.
     """
+    if output is not None and not str(output):
+        raise _core.UserError("output: value '': expected a folder name")
     cfg = _as_config(config)
-    source = Path(cfg.source)
-    base_dir = str(source.parent) if source.is_file() else "."
     with _SOLVE_LOCK:
         summary = _core.solve_config(
-            cfg.to_toml(), cfg.source, base_dir, "" if output is None else str(output), overwrite, progress
+            cfg.to_toml(),
+            cfg.source,
+            _base_dir(cfg),
+            "" if output is None else str(output),
+            overwrite,
+            progress,
+            "" if stop_file is None else str(stop_file),
         )
-    result = load_result(summary["folder"])
+    folder = Path(summary["folder"])
+    steps = []
     if cfg.output.plots if plots is None else plots:
-        from .plots import plot_all
-
-        plot_all(result, Path(summary["folder"]) / "plots")
+        steps.append(("plots", lambda: _plots(folder)))
     if cfg.output.animation if animation is None else animation:
-        from .animation import animate, frame_strip
+        steps.append(("animation", lambda: _animation(folder)))
+    if summary["interrupted"]:
+        record_interruption(folder, [name for name, _ in steps])
+    else:
+        run_steps(folder, steps)
+    return load_result(folder)
 
-        animate(result, summary["folder"], formats=("gif", "mp4"))
-        frame_strip(result)  # frames.png, for reports
-    return result
+
+def _plots(folder: Path) -> None:
+    from .plots import plot_all
+
+    plot_all(load_result(folder), folder / "plots")
+
+
+def _animation(folder: Path) -> None:
+    from .animation import animate, frame_strip
+
+    result = load_result(folder)
+    animate(result, folder, formats=("gif", "mp4"))
+    frame_strip(result)  # frames.png, for reports

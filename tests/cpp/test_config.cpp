@@ -56,13 +56,22 @@ TEST_CASE("configToToml parses back to the same configuration") {
   CHECK(back.gait.speed == 0.75);
 }
 
+TEST_CASE("numbers are written so that they read back to the same double") {
+  for (const char* speed :
+       {"0.61234567890123456", "0.6000000000000001", "0.1", "0.30000000000000004", "1.2345678901234567"}) {
+    const auto c = parseConfigToml(std::string("[gait]\nspeed = ") + speed + "\n", "in.toml");
+    const auto back = parseConfigToml(configToToml(c), "back.toml");
+    CHECK_MESSAGE(back.gait.speed == c.gait.speed, speed);
+  }
+}
+
 TEST_CASE("a missing file names the file") {
   try {
     readConfigFile("/nonexistent/run.toml");
     FAIL("no error");
   } catch (const UserError& e) {
     CHECK(std::string(e.what()) ==
-          "/nonexistent/run.toml: cannot read the configuration file (missing or not readable)");
+          "/nonexistent/run.toml: cannot read the configuration file (no such file)");
   }
 }
 
@@ -96,6 +105,15 @@ TEST_CASE("each kind of mistake gives its exact error") {
        "'two-point'"},
       {"[solver.ipopt]\nmu_init = [1, 2]\n",
        "run.toml: solver.ipopt.mu_init: value an array: expected a string, integer or number"},
+      {"[solver.ipopt]\nmax_iter = 5\n",
+       "run.toml: solver.ipopt.max_iter: this option is set by solver.max_iterations: set it there"},
+      {"[solver.ipopt]\nlinear_solver = \"ma57\"\n",
+       "run.toml: solver.ipopt.linear_solver: this option is set by solver.linear_solver: set it there"},
+      {"[solver.ipopt]\nmu_init = nan\n",
+       "run.toml: solver.ipopt.mu_init: value nan: expected a finite number"},
+      {"[solver.ipopt]\nacceptable_iter = 10000000000\n",
+       "run.toml: solver.ipopt.acceptable_iter: value 10000000000: expected an integer in [-2147483648, "
+       "2147483647] (Ipopt's int)"},
       {"[actuation]\ntype = \"mtg\"\nweakness = 0.5\n",
        "run.toml: actuation.weakness: value 0.5: expected a table of generator = factor"},
       // values out of range or not among the choices

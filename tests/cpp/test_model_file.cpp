@@ -277,8 +277,7 @@ TEST_CASE("error: other inconsistencies") {
     io::readModelFile("no/such/model.toml");
     FAIL("no error for a missing file");
   } catch (const crutchgait::UserError& e) {
-    CHECK(std::string(e.what()) == "no/such/model.toml: file: cannot be opened for reading");
+    CHECK(std::string(e.what()) == "no/such/model.toml: cannot read the model file (no such file)");
     CHECK(e.file() == "no/such/model.toml");
-    CHECK(e.key() == "file");
   }
 }

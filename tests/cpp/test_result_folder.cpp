@@ -1,5 +1,5 @@
 // The result folder: files, OpenSim headers, columns, values read back by an independent reader, CSV twins,
-// the external-loads document, result.json keys and summary figures, and the never-overwrite rule.
+// the external-loads document, result.json keys and summary figures.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -268,11 +268,12 @@ TEST_CASE("writeResultFolder writes every file, with OpenSim headers and the doc
                             "body_weight_n",  "system_weight_n", "distance_m",   "config",
                             "versions",       "solver",          "history",      "worst_violations",
                             "peaks",          "mean_grf",        "files",        "contacts",
-                            "tables"})
+                            "tables",         "not_written"})
       CHECK_MESSAGE(j.contains(key), key);
     CHECK(j["format_version"] == kResultFormatVersion);
     CHECK(j["success"] == true);
     CHECK(j["status"] == "optimal");
+    CHECK(j["not_written"] == nlohmann::json::array());
     CHECK(j["iterations"] == r.ocp.iterations);
     double terms = 0.0;
     for (const auto& [name, value] : j["objective_terms"].items()) terms += value.get<double>();
@@ -297,7 +298,7 @@ TEST_CASE("writeResultFolder writes every file, with OpenSim headers and the doc
     // Mean GRF over the cycle: vertical = system weight, horizontal = 0 (the CoM motion is periodic).
     CHECK(std::abs(j["mean_grf"]["vertical_sw"].get<double>() - 1.0) < 0.01);
     CHECK(std::abs(j["mean_grf"]["horizontal_sw"].get<double>()) < 0.01);
-    // Every listed file exists and every file is listed.
+    // Every listed file exists and every file is listed (no temporary file is left behind).
     std::set<std::string> listed;
     for (const auto& f : j["files"]) listed.insert(f.get<std::string>());
     for (const auto& entry : fs::directory_iterator(dir))
@@ -388,23 +389,4 @@ TEST_CASE("mismatched trajectories are rejected before anything is written, nami
       "writeResultFolder: joint_torques_id has 40 rows, expected 41 (one per entry of result.time)",
       std::invalid_argument);
   CHECK_FALSE(fs::exists(dir));
-}
-
-TEST_CASE("uniqueResultFolder never reuses a non-empty folder unless asked to") {
-  const fs::path base = freshDir("unique");
-  fs::remove_all(base.string() + "-2");
-  fs::remove_all(base.string() + "-3");
-  CHECK(uniqueResultFolder(base.string(), false) == base.string());  // missing
-  fs::create_directories(base);
-  CHECK(uniqueResultFolder(base.string(), false) == base.string());  // empty
-  CHECK(uniqueResultFolder(base.string() + "/", false) == base.string());
-  std::ofstream(base / "result.json") << "{}";
-  CHECK(uniqueResultFolder(base.string(), false) == base.string() + "-2");
-  CHECK(uniqueResultFolder(base.string(), true) == base.string());
-  fs::create_directories(base.string() + "-2");
-  std::ofstream(fs::path(base.string() + "-2") / "x") << "x";
-  CHECK(uniqueResultFolder(base.string(), false) == base.string() + "-3");
-  CHECK_THROWS_AS(uniqueResultFolder("", false), crutchgait::UserError);
-  fs::remove_all(base);
-  fs::remove_all(base.string() + "-2");
 }

@@ -67,3 +67,20 @@ def test_missing_result_folder_is_a_user_error(tmp_path):
     assert p.returncode == 2 and "no result.json" in p.stderr
     p = run("compare", tmp_path, tmp_path, "--labels", "one")
     assert p.returncode == 2 and "--labels" in p.stderr
+
+
+def test_the_solve_summary_prints_nan_for_numbers_written_as_null(result_dir, tmp_path, capsys):
+    import json
+    import shutil
+
+    from crutchgait import load_result
+    from crutchgait.cli import _print_summary
+
+    folder = tmp_path / "nan_result"
+    shutil.copytree(result_dir, folder)
+    meta = json.loads((folder / "result.json").read_text())
+    meta["objective"] = None  # a NaN objective, as the writer records it
+    meta["objective_terms"] = {name: None for name in meta["objective_terms"]}
+    (folder / "result.json").write_text(json.dumps(meta))
+    _print_summary(load_result(folder))
+    assert "objective nan = " in capsys.readouterr().out

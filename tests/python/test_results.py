@@ -7,7 +7,6 @@ import crutchgait
 import crutchgait_test_support as fixtures
 import numpy as np
 import pytest
-from crutchgait import _core
 
 
 @pytest.fixture(scope="module")
@@ -110,15 +109,6 @@ def test_failed_torque_driven_result_loads(tmp_path):
     assert r.activations == {}
 
 
-def test_unique_result_folder(tmp_path):
-    base = tmp_path / "run"
-    assert _core.unique_result_folder(str(base)) == str(base)
-    base.mkdir()
-    (base / "result.json").write_text("{}")
-    assert _core.unique_result_folder(str(base)) == f"{base}-2"
-    assert _core.unique_result_folder(str(base), overwrite=True) == str(base)
-
-
 def test_config_parse_load_and_changes(tmp_path):
     c = crutchgait.parse_config('[gait]\npattern = "three-point"\nstride = 0.8\n')
     assert c.gait.pattern == "three-point"
@@ -169,7 +159,7 @@ def test_user_errors_are_one_value_error_with_file_key_value_expected(tmp_path):
     assert str(e) == "run.toml: gait.speed: value 0.0: expected a number in [0.05, 3.0]"
     with pytest.raises(crutchgait.UserError) as model_error:
         crutchgait.load_model(tmp_path / "missing.toml")
-    assert (model_error.value.file, model_error.value.key) == (str(tmp_path / "missing.toml"), "file")
+    assert (model_error.value.file, model_error.value.key) == (str(tmp_path / "missing.toml"), "")
     with pytest.raises(crutchgait.UserError) as subject_error:
         crutchgait.reference_model("giant", "2d")
     assert (subject_error.value.key, subject_error.value.value) == ("subject", "'giant'")

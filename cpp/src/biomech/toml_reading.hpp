@@ -10,12 +10,14 @@
 #include <string>
 
 #include "crutchgait/biomech/parameter_file.hpp"
+#include "crutchgait/user_file.hpp"
 
 namespace crutchgait::biomech::detail {
 
 inline toml::table parseTomlFile(const std::string& path) {
+  const std::string text = readUserFile(path, "parameter file", kSmallFileLimit);
   try {
-    return toml::parse_file(path);
+    return toml::parse(text, path);
   } catch (const toml::parse_error& e) {
     std::ostringstream msg;
     msg << "TOML syntax error at line " << e.source().begin.line << ", column " << e.source().begin.column

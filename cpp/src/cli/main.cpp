@@ -1,12 +1,16 @@
 // crutchgait-solve: the standalone command-line program (no Python needed at run time).
-//   crutchgait-solve CONFIG [-o DIR] [--overwrite]   solve and write the result folder
+//   crutchgait-solve CONFIG [-o DIR] [--overwrite] [--stop-file FILE]
+//                                                    solve and write the result folder
 //   crutchgait-solve --check CONFIG                  validate only
 //   crutchgait-solve --diagnose RESULT_OR_CONFIG [--derivatives]
 //                                                    why it fails: violations, dependent constraints, bounds
 //   crutchgait-solve --write-reference-models DIR    regenerate the shipped model files
 // Exit codes: 0 success (converged and every physics check passed; --diagnose: it ran, whatever it
-// found), 2 user error (arguments, configuration), 3 no success: the solver did not converge, or converged
-// to a result that fails a physics check (the result folder is written either way, with its status).
+// found), 2 user error (arguments, configuration, a result folder that cannot be used: reported before any
+// work), 3 no success: the solver did not converge, converged to a result that fails a physics check, or the
+// run was interrupted (SIGINT, SIGTERM or the stop file: the folder is written from the current iterate
+// with status "interrupted"; a second signal ends the program at once). With 0 and 3 the result folder is
+// written, with its status.
 #include <cstring>
 #include <filesystem>
 #include <iostream>
@@ -18,7 +22,8 @@
 #include "crutchgait/io/reference_models.hpp"
 #include "crutchgait/run/config_file.hpp"
 #include "crutchgait/run/diagnosis.hpp"
-#include "crutchgait/run/result_folder.hpp"
+#include "crutchgait/run/gait_run.hpp"
+#include "crutchgait/stop_signals.hpp"
 
 namespace {
 
@@ -26,7 +31,7 @@ constexpr int kUserError = 2;
 constexpr int kSolverFailure = 3;
 
 const char* kUsage =
-    "usage: crutchgait-solve CONFIG [-o DIR] [--overwrite]\n"
+    "usage: crutchgait-solve CONFIG [-o DIR] [--overwrite] [--stop-file FILE]\n"
     "       crutchgait-solve --check CONFIG\n"
     "       crutchgait-solve --diagnose RESULT_OR_CONFIG [--derivatives]\n"
     "       crutchgait-solve --write-reference-models DIR\n"
@@ -57,17 +62,16 @@ void printSummary(const crutchgait::gait::GaitResult& r, const std::string& fold
   std::cout << "\nresult: " << folder << "\n";
 }
 
-int solve(const std::string& config_path, std::string out, bool overwrite) {
+int solve(const std::string& config_path, crutchgait::run::RunRequest request) {
+  const crutchgait::StopOnSignals
+      stop_on_signals;  // from before the configuration is read: any stop is clean
   const crutchgait::gait::GaitConfig config = crutchgait::run::readConfigFile(config_path);
-  if (out.empty()) out = config.output.folder;
-  const std::string folder = crutchgait::run::uniqueResultFolder(out, overwrite || config.output.overwrite);
-  crutchgait::gait::GaitSolveOptions options;
-  options.base_dir = baseDir(config_path);
-  options.progress = &std::cout;
-  const crutchgait::gait::GaitResult result = crutchgait::gait::solveGait(config, options);
-  crutchgait::run::writeResultFolder(result, folder);
-  printSummary(result, folder);
-  return result.success() ? 0 : kSolverFailure;
+  request.config_file = config_path;
+  request.base_dir = baseDir(config_path);
+  request.progress = &std::cout;
+  const crutchgait::run::RunOutcome outcome = crutchgait::run::runGait(config, request);
+  printSummary(outcome.result, outcome.folder);
+  return outcome.result.success() && !outcome.interrupted ? 0 : kSolverFailure;
 }
 
 /// --diagnose RESULT_OR_CONFIG [--derivatives]: the report of run::diagnose.
@@ -106,7 +110,7 @@ int main(int argc, char** argv) {
     if (args[0] == "--check") {
       if (args.size() != 2) return userError(std::string("--check takes one CONFIG\n") + kUsage);
       const auto config = crutchgait::run::readConfigFile(args[1]);
-      crutchgait::gait::buildGaitProblem(config, baseDir(args[1]));
+      crutchgait::run::checkRun(config, args[1], baseDir(args[1]));
       std::cout << "OK: " << args[1] << " (" << crutchgait::gait::nameOf(config.gait.pattern) << ", "
                 << crutchgait::gait::nameOf(config.actuation.type) << ", "
                 << crutchgait::gait::nameOf(config.model.dimension) << ")\n";
@@ -119,14 +123,19 @@ int main(int argc, char** argv) {
       crutchgait::io::writeReferenceModels(args[1]);
       return 0;
     }
-    std::string config, out;
-    bool overwrite = false;
+    std::string config;
+    crutchgait::run::RunRequest request;
     for (size_t i = 0; i < args.size(); ++i) {
       if (args[i] == "-o" || args[i] == "--output") {
         if (i + 1 >= args.size()) return userError("-o needs a DIR");
-        out = args[++i];
+        request.output = args[++i];
+        if (request.output.empty()) return userError("-o: value '': expected a folder name");
+      } else if (args[i] == "--stop-file") {
+        if (i + 1 >= args.size()) return userError("--stop-file needs a FILE");
+        request.stop_file = args[++i];
+        if (request.stop_file.empty()) return userError("--stop-file: value '': expected a file name");
       } else if (args[i] == "--overwrite") {
-        overwrite = true;
+        request.overwrite = true;
       } else if (!args[i].empty() && args[i][0] == '-') {
         return userError("unknown option '" + args[i] + "'\n" + kUsage);
       } else if (config.empty()) {
@@ -135,7 +144,8 @@ int main(int argc, char** argv) {
         return userError("more than one CONFIG given ('" + config + "', '" + args[i] + "')");
       }
     }
-    return solve(config, out, overwrite);
+    if (config.empty()) return userError(std::string("no configuration given\n") + kUsage);
+    return solve(config, request);
   } catch (const crutchgait::UserError& e) {
     return userError(e.what());
   } catch (const std::exception& e) {

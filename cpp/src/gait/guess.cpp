@@ -10,6 +10,7 @@
 #include "crutchgait/gait/problem.hpp"
 #include "crutchgait/io/nlp_iterate_file.hpp"
 #include "crutchgait/io/storage_file.hpp"
+#include "crutchgait/io/xml_text.hpp"
 #include "crutchgait/multibody.hpp"
 #include "crutchgait/user_error.hpp"
 
@@ -322,6 +323,26 @@ std::optional<nlp::NlpIterate> initialIterate(const GaitProblem& g, const std::s
   return solutionIterate(g, resolveConfigPath(g.config.guess.file, base_dir));
 }
 
+namespace {
+
+/// Every value of a motion's coordinate column is finite and, for a rotation, within one turn once in
+/// radians: a larger one is degrees in a file that says inDegrees=no, or no angle at all.
+void checkMotionColumn(const io::StorageTable& table, int c, const std::string& coordinate, bool rotation,
+                       double to_radians, const std::string& path) {
+  for (Eigen::Index r = 0; r < table.values.rows(); ++r) {
+    const double v = table.values(r, c);
+    const std::string key = "data row " + std::to_string(r + 1) + ", column '" + coordinate + "'";
+    if (!std::isfinite(v)) throw UserError(path, key, io::detail::number(v), "a finite number");
+    if (rotation && std::abs(to_radians * v) > 2.0 * M_PI)
+      throw UserError(path, key, io::detail::number(v),
+                      table.in_degrees ? "an angle within 360 degrees"
+                                       : "an angle within 2 pi radians (the header says inDegrees=no; a "
+                                         "file in degrees says inDegrees=yes)");
+  }
+}
+
+}  // namespace
+
 CycleMotion motionFileMotion(const GaitProblem& g, const std::string& path) {
   // A recorded motion (e.g. normal gait) preprocessed toward crutch gait as in the earlier MATLAB/GPOPS-II
   // formulation (docs/sources.md): its legs, pelvis and trunk over one cycle, the arms placed on the crutches
@@ -336,8 +357,9 @@ CycleMotion motionFileMotion(const GaitProblem& g, const std::string& path) {
     const int c = table.column(coord.name);
     if (c < 0 || coord.name.rfind("arm_", 0) == 0 || coord.name.rfind("elbow_", 0) == 0) continue;
     used.push_back(coord.name);
-    const double scale =
-        table.in_degrees && coord.type == multibody::MotionType::Rotation ? M_PI / 180.0 : 1.0;
+    const bool rotation = coord.type == multibody::MotionType::Rotation;
+    const double scale = table.in_degrees && rotation ? M_PI / 180.0 : 1.0;
+    checkMotionColumn(table, c, coord.name, rotation, scale, path);
     for (int k = 0; k < motion.s.size(); ++k)
       motion.q(k, i) = scale * interpolate(table, c, t0 + motion.s[k] * (t1 - t0));
   }

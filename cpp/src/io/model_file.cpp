@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "crutchgait/io/closest_name.hpp"
+#include "crutchgait/user_file.hpp"
 
 namespace crutchgait::io {
 
@@ -436,11 +437,7 @@ ModelSpec parseModelToml(const std::string& text, const std::string& source_name
 }
 
 ModelSpec readModelFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw UserError::problem(path, "file", "cannot be opened for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseModelToml(text.str(), path);
+  return parseModelToml(readUserFile(path, "model file", kSmallFileLimit), path);
 }
 
 std::string modelToToml(const ModelSpec& spec) {

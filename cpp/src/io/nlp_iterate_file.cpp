@@ -3,13 +3,13 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <limits>
 #include <sstream>
 #include <vector>
 
 #include "crutchgait/io/xml_text.hpp"
 #include "crutchgait/user_error.hpp"
+#include "crutchgait/user_file.hpp"
 
 namespace crutchgait::io {
 namespace {
@@ -112,8 +112,7 @@ std::string nlpIterateCsv(const nlp::NlpIterate& it) {
 }
 
 nlp::NlpIterate readNlpIterateFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw UserError::problem(path, "", "cannot read the file (missing or not readable)");
+  std::istringstream in(readUserFile(path, "NLP iterate file", kTableFileLimit));
   std::string line;
   if (!std::getline(in, line) || csvFields(line) != csvFields(kHeader))
     throw UserError(path, "line 1", "'" + line + "'", std::string("the header '") + kHeader + "'");

@@ -1,8 +1,9 @@
 #include "crutchgait/io/storage_file.hpp"
 
 #include <algorithm>
-#include <fstream>
 #include <sstream>
+
+#include "crutchgait/user_file.hpp"
 
 namespace crutchgait::io {
 
@@ -33,11 +34,36 @@ std::string lineKey(int line_number) {
   return "line " + std::to_string(line_number);
 }
 
+/// The header line "inDegrees=yes|no".
+bool inDegrees(const std::string& line, const std::string& path, int line_number) {
+  const size_t eq = line.find('=');
+  std::string value = eq == std::string::npos ? "" : line.substr(eq + 1);
+  while (!value.empty() && (value.back() == '\r' || value.back() == ' ')) value.pop_back();
+  if (value != "yes" && value != "no")
+    throw UserError(path, lineKey(line_number), "'" + line + "'", "inDegrees=yes or inDegrees=no");
+  return value == "yes";
+}
+
+/// One table value: all of `item` is the number ("nan" included: result tables write it where a phase
+/// lacks a variable); "26.08abc" is no number.
+double tableNumber(const std::string& item, const std::string& path, int line_number) {
+  size_t used = 0;
+  double value = 0.0;
+  try {
+    value = std::stod(item, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  const size_t end = item.find_last_not_of(" \r");
+  if (used == 0 || end == std::string::npos || used != end + 1)
+    throw UserError(path, lineKey(line_number), "'" + item + "'", "a number");
+  return value;
+}
+
 }  // namespace
 
 StorageTable readStorageFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw UserError::problem(path, "", "cannot read the file (missing or not readable)");
+  std::istringstream in(readUserFile(path, "table (.sto, .mot or .csv)", kTableFileLimit));
   const bool csv = path.size() > 4 && path.substr(path.size() - 4) == ".csv";
   StorageTable table;
   std::string line;
@@ -46,7 +72,7 @@ StorageTable readStorageFile(const std::string& path) {
     bool ended = false;
     while (std::getline(in, line)) {
       ++line_number;
-      if (line.rfind("inDegrees", 0) == 0) table.in_degrees = line.find("yes") != std::string::npos;
+      if (line.rfind("inDegrees", 0) == 0) table.in_degrees = inDegrees(line, path, line_number);
       if (line.rfind("endheader", 0) == 0) {
         ended = true;
         break;
@@ -69,13 +95,7 @@ StorageTable readStorageFile(const std::string& path) {
       throw UserError(path, lineKey(line_number), std::to_string(items.size()) + " values",
                       std::to_string(table.names.size()) + " (one per column)");
     std::vector<double> row;
-    for (const std::string& item : items) {
-      try {
-        row.push_back(std::stod(item));
-      } catch (const std::exception&) {
-        throw UserError(path, lineKey(line_number), "'" + item + "'", "a number");
-      }
-    }
+    for (const std::string& item : items) row.push_back(tableNumber(item, path, line_number));
     rows.push_back(row);
   }
   if (rows.empty()) throw UserError::problem(path, "", "no data rows");

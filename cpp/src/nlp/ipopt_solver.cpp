@@ -6,14 +6,14 @@
 #include <IpIpoptApplication.hpp>
 #include <IpTNLP.hpp>
 #include <algorithm>
-#include <atomic>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
+#include <optional>
 #include <stdexcept>
 
+#include "crutchgait/stop_signals.hpp"
 #include "crutchgait/user_error.hpp"
 #include "single_threaded_blas.hpp"
 
@@ -23,33 +23,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using Ipopt::Index;
 using Ipopt::Number;
-
-std::atomic<bool> g_sigint{false};
-extern "C" void onSigint(int) {
-  g_sigint.store(true);
-}
-
-/// Installs our SIGINT handler for the lifetime of a solve and restores the previous one.
-class SigintGuard {
- public:
-  explicit SigintGuard(bool active) : active_(active) {
-    g_sigint.store(false);
-    if (!active_) return;
-    struct sigaction action{};
-    action.sa_handler = onSigint;
-    sigemptyset(&action.sa_mask);
-    sigaction(SIGINT, &action, &previous_);
-  }
-  ~SigintGuard() {
-    if (active_) sigaction(SIGINT, &previous_, nullptr);
-  }
-  SigintGuard(const SigintGuard&) = delete;
-  SigintGuard& operator=(const SigintGuard&) = delete;
-
- private:
-  bool active_;
-  struct sigaction previous_{};
-};
 
 SolveStatus mapStatus(Ipopt::ApplicationReturnStatus s) {
   switch (s) {
@@ -252,7 +225,7 @@ class IpoptAdapter final : public Ipopt::TNLP {
     out_.history.push_back(r);
     printProgress(r);
     if (options_.on_iteration && !options_.on_iteration(r)) return stop("callback");
-    if (g_sigint.load()) return stop("SIGINT");
+    if (options_.stop_on_signals && stopSignal() != 0) return stop(stopSignalName());
     if (!options_.stop_file.empty() && std::filesystem::exists(options_.stop_file))
       return stop("stop file " + options_.stop_file);
     return true;
@@ -429,25 +402,42 @@ void checkLinearSolverAvailable(const std::string& linear_solver) {
                   "solvers this Ipopt build can use)");
 }
 
-NlpSolution solveNlp(transcription::SparseNlp& nlp, const SolverOptions& options) {
-  useSingleThreadedBlas();
-  const auto& strings = options.ipopt.strings();
+namespace {
+
+/// An Ipopt application with `options` over our defaults (quiet; user scaling when `scaled`; the warm-start
+/// options for a dual start), initialized: a rejected option or an unavailable linear solver is a UserError.
+Ipopt::SmartPtr<Ipopt::IpoptApplication> configuredApplication(const IpoptOptions& options, bool scaled,
+                                                               bool dual_start) {
+  const auto& strings = options.strings();
   const auto linear = strings.find("linear_solver");
   if (linear != strings.end()) checkLinearSolverAvailable(linear->second);
-
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   Ipopt::SmartPtr<Ipopt::OptionsList> list = app->Options();
   // Defaults that pass-through options may override: quiet Ipopt (our progress lines instead), our scaling.
   list->SetIntegerValue("print_level", 0);
   list->SetStringValue("sb", "yes");
-  const bool scaled =
-      nlp.variableScaling().size() > 0 || nlp.constraintScaling().size() > 0 || nlp.objectiveScaling() != 1.0;
   if (scaled) list->SetStringValue("nlp_scaling_method", "user-scaling");
-  if (options.dual_start) setOptions(*list, warmStartOptions());
-  setOptions(*list, options.ipopt);
+  if (dual_start) setOptions(*list, warmStartOptions());
+  setOptions(*list, options);
   if (app->Initialize() != Ipopt::Solve_Succeeded)
     throw UserError::problem("", "ipopt options",
                              "Ipopt failed to initialize (invalid options or options file)");
+  return app;
+}
+
+}  // namespace
+
+void checkIpoptOptions(const IpoptOptions& options) {
+  configuredApplication(options, false, false);
+}
+
+NlpSolution solveNlp(transcription::SparseNlp& nlp, const SolverOptions& options) {
+  useSingleThreadedBlas();
+  const bool scaled =
+      nlp.variableScaling().size() > 0 || nlp.constraintScaling().size() > 0 || nlp.objectiveScaling() != 1.0;
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app =
+      configuredApplication(options.ipopt, scaled, options.dual_start.has_value());
+  Ipopt::SmartPtr<Ipopt::OptionsList> list = app->Options();
   std::string warm_start;
   list->GetStringValue("warm_start_init_point", warm_start, "");
   if (lower(warm_start) == "yes" && !options.dual_start)
@@ -462,7 +452,8 @@ NlpSolution solveNlp(transcription::SparseNlp& nlp, const SolverOptions& options
   const auto t0 = Clock::now();
   Ipopt::ApplicationReturnStatus status;
   {
-    SigintGuard guard(options.stop_on_sigint);
+    std::optional<StopOnSignals> stop_on_signals;
+    if (options.stop_on_signals) stop_on_signals.emplace();
     status = app->OptimizeTNLP(Ipopt::GetRawPtr(adapter));
   }
   out.timing.total = std::chrono::duration<double>(Clock::now() - t0).count();

@@ -8,9 +8,8 @@
 
 #include "bindings.hpp"
 #include "crutchgait/gait/pattern.hpp"
-#include "crutchgait/gait/solve.hpp"
 #include "crutchgait/run/config_file.hpp"
-#include "crutchgait/run/result_folder.hpp"
+#include "crutchgait/run/gait_run.hpp"
 #include "crutchgait/user_error.hpp"
 
 namespace py = pybind11;
@@ -35,26 +34,32 @@ class PythonLineStream : public std::stringbuf {
 };
 
 py::dict solveConfig(const std::string& toml, const std::string& source, const std::string& base_dir,
-                     const std::string& output, bool overwrite, bool progress) {
+                     const std::string& output, bool overwrite, bool progress, const std::string& stop_file) {
   const gait::GaitConfig config = run::parseConfigToml(toml, source);
-  const std::string folder = run::uniqueResultFolder(output.empty() ? config.output.folder : output,
-                                                     overwrite || config.output.overwrite);
   PythonLineStream buffer;
   std::ostream lines(&buffer);
-  gait::GaitSolveOptions options;
-  options.base_dir = base_dir;
-  options.progress = progress ? &lines : nullptr;
-  gait::GaitResult result;
+  run::RunRequest request;
+  request.config_file = source;
+  request.base_dir = base_dir;
+  request.output = output;
+  request.output_key = "output";
+  request.overwrite = overwrite;
+  request.stop_file = stop_file;
+  request.stop_file_key = "stop_file";
+  request.progress = progress ? &lines : nullptr;
+  run::RunOutcome outcome;
   {
-    py::gil_scoped_release release;  // Ctrl-C reaches the solver's own SIGINT handler: a clean "interrupted"
-    result = gait::solveGait(config, options);
-    run::writeResultFolder(result, folder);
+    // Without the GIL, SIGINT and SIGTERM reach run::runGait's handlers: a clean "interrupted" run.
+    py::gil_scoped_release release;
+    outcome = run::runGait(config, request);
   }
   lines.flush();
+  const gait::GaitResult& result = outcome.result;
   py::dict out;
-  out["folder"] = folder;
+  out["folder"] = outcome.folder;
   out["success"] = result.success();
   out["status"] = result.status();
+  out["interrupted"] = outcome.interrupted;
   out["iterations"] = result.ocp.iterations;
   out["objective"] = result.ocp.objective;
   out["solve_time_s"] = result.ocp.nlp.timing.total;
@@ -89,11 +94,20 @@ py::list gaitPatterns(const std::string& injured_side) {
 }  // namespace
 
 void bindGait(py::module_& m) {
+  m.def(
+      "check_config",
+      [](const std::string& toml, const std::string& source, const std::string& base_dir) {
+        run::checkRun(run::parseConfigToml(toml, source), source, base_dir);
+      },
+      py::arg("toml"), py::arg("source"), py::arg("base_dir"),
+      "Validate a configuration and everything a solve of it reads and uses, without solving "
+      "(run::checkRun).");
   m.def("gait_patterns", &gaitPatterns, py::arg("injured_side") = "right",
         "Every gait pattern with its contact schedule (swing windows per contact, fractions of the cycle).");
   m.def("solve_config", &solveConfig, py::arg("toml"), py::arg("source"), py::arg("base_dir"),
-        py::arg("output"), py::arg("overwrite"), py::arg("progress"),
-        "Validate, solve and write the result folder of a configuration given as TOML text.");
+        py::arg("output"), py::arg("overwrite"), py::arg("progress"), py::arg("stop_file") = "",
+        "Validate, claim the result folder, solve and write it, for a configuration given as TOML text "
+        "(run::runGait).");
 }
 
 }  // namespace crutchgait::python

@@ -52,7 +52,6 @@ void bindIo(py::module_& m) {
     }
     return out;
   });
-  m.def("unique_result_folder", &run::uniqueResultFolder, py::arg("requested"), py::arg("overwrite") = false);
   m.attr("RESULT_FORMAT_VERSION") = run::kResultFormatVersion;
   m.attr("MODELS_DIR") = CRUTCHGAIT_MODELS_DIR;  // the source tree's models/ (a fallback for info)
   m.def("available_linear_solvers", &availableLinearSolvers,

@@ -4,15 +4,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <functional>
 #include <limits>
+#include <map>
 #include <set>
 #include <sstream>
 
 #include "crutchgait/biomech/human_model.hpp"
 #include "crutchgait/gait/pattern.hpp"
 #include "crutchgait/io/closest_name.hpp"
+#include "crutchgait/io/xml_text.hpp"
+#include "crutchgait/user_file.hpp"
 
 namespace crutchgait::run {
 
@@ -23,11 +25,9 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+/// The shortest text that reads back to the same double, as a TOML float.
 std::string number(double v) {
-  std::ostringstream s;
-  s.precision(15);
-  s << v;
-  std::string out = s.str();
+  std::string out = io::detail::number(v);
   if (out.find_first_of(".eE") == std::string::npos && std::isfinite(v)) out += ".0";
   return out;
 }
@@ -183,6 +183,29 @@ Field weaknessField() {
           }};
 }
 
+/// One pass-through Ipopt option of [solver.ipopt]: a string, an integer of int's range or a finite number,
+/// of an option no key of [solver] sets.
+std::variant<std::string, int, double> ipoptOption(const std::string& file, const std::string& name,
+                                                   const toml::node& value) {
+  const std::string path = "solver.ipopt." + name;
+  const std::string own_key = keyOfIpoptOption(name);
+  if (!own_key.empty())
+    throw UserError::problem(file, path, "this option is set by " + own_key + ": set it there");
+  if (value.is_string()) return value.value<std::string>().value();
+  if (value.is_integer()) {
+    const int64_t v = value.value<int64_t>().value();
+    if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+      throw UserError(file, path, std::to_string(v), "an integer in [-2147483648, 2147483647] (Ipopt's int)");
+    return static_cast<int>(v);
+  }
+  if (value.is_floating_point()) {
+    const double v = value.value<double>().value();
+    if (!std::isfinite(v)) throw UserError(file, path, number(v), "a finite number");
+    return v;
+  }
+  wrongType(file, path, "a string, integer or number", value);
+}
+
 Field ipoptField() {
   const std::string path = "solver.ipopt";
   return {path,
@@ -194,14 +217,7 @@ Field ipoptField() {
             if (!t) wrongType(file, path, "a table of Ipopt options", node);
             for (const auto& [key, value] : *t) {
               const std::string name(key.str());
-              if (value.is_string())
-                c.solver.ipopt[name] = value.value<std::string>().value();
-              else if (value.is_integer())
-                c.solver.ipopt[name] = static_cast<int>(value.value<int64_t>().value());
-              else if (value.is_floating_point())
-                c.solver.ipopt[name] = value.value<double>().value();
-              else
-                wrongType(file, path + "." + name, "a string, integer or number", value);
+              c.solver.ipopt[name] = ipoptOption(file, name, value);
             }
           },
           [](const GaitConfig& c) {
@@ -400,6 +416,12 @@ const std::vector<Field>& fields() {
         integerField(
             "solver.print_level", [](auto& c) -> auto& { return c.solver.print_level; }, 0, 12,
             "Ipopt's own output (0: only crutchgait's progress lines)."),
+        stringField(
+            "solver.stop_file", [](auto& c) -> auto& { return c.solver.stop_file; }, {},
+            "A file whose appearance stops the run cleanly at the solver's next iteration, as Ctrl-C does: "
+            "the result folder is written with status 'interrupted' (exit code 3). Relative to the working "
+            "directory; it must not exist when the run starts; '' = none. The command-line option "
+            "--stop-file overrides it."),
         ipoptField(),
         stringField(
             "output.folder", [](auto& c) -> auto& { return c.output.folder; }, {},
@@ -566,12 +588,18 @@ gait::GaitConfig parseConfigToml(const std::string& text, const std::string& sou
   return config;
 }
 
+std::string keyOfIpoptOption(const std::string& name) {
+  static const std::map<std::string, std::string> keys = {{"tol", "solver.tolerance"},
+                                                          {"max_iter", "solver.max_iterations"},
+                                                          {"linear_solver", "solver.linear_solver"},
+                                                          {"hessian_approximation", "solver.hessian"},
+                                                          {"print_level", "solver.print_level"}};
+  const auto it = keys.find(name);
+  return it == keys.end() ? "" : it->second;
+}
+
 gait::GaitConfig readConfigFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw UserError::problem(path, "", "cannot read the configuration file (missing or not readable)");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return parseConfigToml(buffer.str(), path);
+  return parseConfigToml(readUserFile(path, "configuration file", kSmallFileLimit), path);
 }
 
 std::string configToToml(const GaitConfig& config) {

@@ -471,8 +471,14 @@ Json jointLimitsJson(const GaitResult& r) {
   return out;
 }
 
+/// What a result folder holds and what it lacks: `files` written, `not_written` left out (with the reason
+/// in the warnings).
+struct FolderContents {
+  std::vector<std::string> files, not_written, warnings;
+};
+
 Json resultDocument(const GaitResult& r, const multibody::Model& model, const std::vector<Table>& tables,
-                    const std::vector<std::string>& files, const std::vector<std::string>& extra_warnings) {
+                    const FolderContents& contents) {
   Json terms = Json::object();
   for (const transcription::TermValue& t : r.ocp.objective_terms) terms[t.name] = number(t.value);
   Json violations = Json::array();
@@ -489,7 +495,7 @@ Json resultDocument(const GaitResult& r, const multibody::Model& model, const st
   const Json contacts = contactSummaries(r, model, peaks, mean_grf);
   std::vector<std::string> warnings = r.ocp.warnings;
   warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
-  warnings.insert(warnings.end(), extra_warnings.begin(), extra_warnings.end());
+  warnings.insert(warnings.end(), contents.warnings.begin(), contents.warnings.end());
   Json parameters = Json::object();
   for (const auto& [k, v] : r.ocp.parameters) parameters[k] = number(v);
   const Eigen::Index n = r.time.size();
@@ -525,13 +531,19 @@ Json resultDocument(const GaitResult& r, const multibody::Model& model, const st
           {"solver", solverJson(r)},
           {"history", historyJson(r.ocp.nlp.history)},
           {"tables", tablesJson(tables)},
-          {"files", files}};
+          {"files", contents.files},
+          {"not_written", contents.not_written}};
 }
 
-bool isEmptyOrMissing(const fs::path& p) {
+/// Writes `text` to a temporary name beside `path` and renames it: a reader never sees a partial file.
+void writeFileByRename(const std::string& text, const fs::path& path, const std::string& what) {
+  const fs::path partial = path.parent_path() / ("." + path.filename().string() + ".partial");
+  io::detail::writeTextFile(text, partial.string(), what);
   std::error_code ec;
-  if (!fs::exists(p, ec)) return true;
-  return fs::is_directory(p, ec) && fs::is_empty(p, ec);
+  fs::rename(partial, path, ec);
+  if (ec)
+    throw std::runtime_error("renaming the " + what + " '" + partial.string() + "' to '" + path.string() +
+                             "' failed: " + ec.message());
 }
 
 std::vector<Table> resultTables(const GaitResult& r, const multibody::Model& model) {
@@ -560,20 +572,9 @@ std::vector<Table> resultTables(const GaitResult& r, const multibody::Model& mod
 
 }  // namespace
 
-std::string uniqueResultFolder(const std::string& requested, bool overwrite) {
-  std::string base = requested;
-  while (base.size() > 1 && (base.back() == '/' || base.back() == '\\')) base.pop_back();
-  if (base.empty()) throw UserError("", "output folder", "''", "a folder name");
-  if (overwrite || isEmptyOrMissing(base)) return base;
-  for (int k = 2;; ++k) {
-    const std::string candidate = base + "-" + std::to_string(k);
-    if (isEmptyOrMissing(candidate)) return candidate;
-  }
-}
-
 std::string resultJson(const GaitResult& result, const std::vector<std::string>& files) {
   const multibody::Model model(result.model);
-  return resultDocument(result, model, resultTables(result, model), files, {}).dump(2) + "\n";
+  return resultDocument(result, model, resultTables(result, model), {files, {}, {}}).dump(2) + "\n";
 }
 
 void writeResultFolder(const GaitResult& result, const std::string& dir) {
@@ -584,28 +585,28 @@ void writeResultFolder(const GaitResult& result, const std::string& dir) {
   if (ec || !fs::is_directory(dir))
     throw std::runtime_error("writeResultFolder: cannot create the folder '" + dir + "': " + ec.message());
   const fs::path root(dir);
-  std::vector<std::string> files;
+  FolderContents contents;
   const auto write = [&](const std::string& name, const std::string& text, const std::string& what) {
-    io::detail::writeTextFile(text, (root / name).string(), what);
-    files.push_back(name);
+    writeFileByRename(text, root / name, what);
+    contents.files.push_back(name);
   };
   for (const Table& t : tables) {
     write(t.stem + t.extension, storageText(t, result), "OpenSim " + t.stem + " table");
     write(t.stem + ".csv", csvText(t), t.stem + " table (CSV)");
   }
   write("external_loads.xml", externalLoadsXml(result), "OpenSim external loads");
-  std::vector<std::string> warnings;
   try {
     write("model.osim", io::modelToOsim(model), "OpenSim model");
   } catch (const io::ExportError& e) {
-    warnings.push_back(std::string("model.osim not written: ") + e.what());
+    contents.not_written.push_back("model.osim");
+    contents.warnings.push_back(std::string("model.osim not written: ") + e.what());
   }
   write("model.toml", io::modelToToml(result.model), "model file");
   write("config.toml", configToToml(result.config), "configuration");
   write(io::kNlpIterateFile, io::nlpIterateCsv(result.ocp.iterate), "NLP iterate (warm starts)");
-  files.push_back("result.json");
-  io::detail::writeTextFile(resultDocument(result, model, tables, files, warnings).dump(2) + "\n",
-                            (root / "result.json").string(), "result metadata");
+  contents.files.push_back("result.json");
+  writeFileByRename(resultDocument(result, model, tables, contents).dump(2) + "\n", root / "result.json",
+                    "result metadata");
 }
 
 }  // namespace crutchgait::run

@@ -47,7 +47,9 @@ std::optional<nlp::NlpIterate> solutionIterate(const GaitProblem& problem, const
 /// the start of another stride).
 void stretchStride(nlp::NlpIterate& iterate, double stride);
 
-/// A recorded motion (.mot/.sto/.csv, columns named after coordinates) preprocessed toward crutch gait.
+/// A recorded motion (.mot/.sto/.csv, columns named after coordinates) preprocessed toward crutch gait. A
+/// value that is not finite, or an angle beyond one turn (degrees in a file without inDegrees=yes), is a
+/// UserError naming its row and column.
 CycleMotion motionFileMotion(const GaitProblem& problem, const std::string& path);
 
 /// The guess the configuration asks for (guess.type: parametric, solution, motion).

@@ -99,8 +99,8 @@ struct SolverOptions {
   IpoptOptions ipopt;
   std::ostream* progress = nullptr;  ///< progress lines every `progress_every` iterations
   int progress_every = 1;
-  std::string stop_file;       ///< when this file appears the solve stops ("interrupted")
-  bool stop_on_sigint = true;  ///< SIGINT during the solve stops it ("interrupted")
+  std::string stop_file;        ///< when this file appears the solve stops ("interrupted")
+  bool stop_on_signals = true;  ///< SIGINT or SIGTERM during the solve stops it ("interrupted")
   /// Called every iteration; returning false stops the solve ("interrupted").
   std::function<bool(const IterationRecord&)> on_iteration;
   Eigen::VectorXd initial_point;  ///< overrides the NLP's initial point when non-empty
@@ -113,7 +113,7 @@ struct NlpSolution {
   SolveStatus status = SolveStatus::Error;
   std::string status_text;
   bool success = false;
-  std::string stop_reason;  ///< why an interrupted solve stopped ("SIGINT", "stop file ...", "callback")
+  std::string stop_reason;  ///< why an interrupted solve stopped ("SIGTERM", "stop file ...", "callback")
   std::string error;        ///< message of an exception raised inside an evaluation, if any
   Eigen::VectorXd x, g, constraint_multipliers, lower_bound_multipliers, upper_bound_multipliers;
   double objective = 0.0;
@@ -127,6 +127,10 @@ struct NlpSolution {
 /// Throws crutchgait::UserError (key "linear_solver") when Ipopt cannot use `linear_solver` here (HSL solvers
 /// need libhsl.so, Pardiso libpardiso.so; others are not compiled into this Ipopt).
 void checkLinearSolverAvailable(const std::string& linear_solver);
+
+/// Throws crutchgait::UserError, as a solve with `options` would before its first iteration, when Ipopt
+/// rejects an option (its name is the key) or cannot use the linear solver; solves nothing.
+void checkIpoptOptions(const IpoptOptions& options);
 
 /// The Ipopt options a dual start adds: start from the given point and multipliers, push them off the
 /// bounds by little, and begin with a small barrier parameter (the values and what they were measured with

@@ -13,8 +13,12 @@ namespace crutchgait::run {
 
 /// Parse and validate TOML text; `source` names it in errors (a file path, or e.g. "<python>").
 gait::GaitConfig parseConfigToml(const std::string& text, const std::string& source);
-/// Read and validate a file; a missing or unreadable file is a UserError too.
+/// Read and validate a file; a missing or unreadable file, or one that is no regular file of at most
+/// kSmallFileLimit bytes (user_file.hpp), is a UserError too.
 gait::GaitConfig readConfigFile(const std::string& path);
+/// The configuration key that sets Ipopt option `name` ("solver.tolerance" for "tol", ...; such options
+/// are refused in [solver.ipopt]), or "" for an option only [solver.ipopt] sets.
+std::string keyOfIpoptOption(const std::string& name);
 /// Validate a configuration built in code (the checks of parseConfigToml after reading).
 void validateConfig(const gait::GaitConfig& config, const std::string& source);
 /// The complete configuration as TOML (every key, with its value), which parses back to the same object.

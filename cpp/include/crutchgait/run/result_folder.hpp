@@ -15,15 +15,11 @@ namespace crutchgait::run {
 constexpr int kResultFormatVersion = 2;
 
 /// Write every file of the result folder into `dir` (created if needed; files of the same name are
-/// replaced — choose `dir` with uniqueResultFolder). Throws std::runtime_error naming the file on a write
-/// failure and std::invalid_argument naming the table when a trajectory does not match `result.time`.
+/// replaced — claim `dir` with ReservedFolder). Each file is written under a temporary name and renamed, and
+/// result.json comes last: a folder with result.json is complete. Throws std::runtime_error naming the file
+/// on a write failure and std::invalid_argument naming the table when a trajectory does not match
+/// `result.time`.
 void writeResultFolder(const gait::GaitResult& result, const std::string& dir);
-
-/// The folder to write a run into, never overwriting a previous run silently: `requested` itself when it
-/// does not exist, is an empty directory, or `overwrite` is true; otherwise the first of `<requested>-2`,
-/// `<requested>-3`, ... that does not exist or is an empty directory. Trailing slashes are ignored; an empty
-/// name is a UserError.
-std::string uniqueResultFolder(const std::string& requested, bool overwrite);
 
 /// result.json as text (pretty-printed), as writeResultFolder writes it; `files` lists the folder's files.
 std::string resultJson(const gait::GaitResult& result, const std::vector<std::string>& files);

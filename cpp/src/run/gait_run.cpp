@@ -1,0 +1,90 @@
+#include "crutchgait/run/gait_run.hpp"
+
+#include <filesystem>
+
+#include "crutchgait/gait/solve.hpp"
+#include "crutchgait/nlp/ipopt_solver.hpp"
+#include "crutchgait/run/config_file.hpp"
+#include "crutchgait/run/reserved_folder.hpp"
+#include "crutchgait/run/result_folder.hpp"
+#include "crutchgait/stop_signals.hpp"
+#include "crutchgait/user_error.hpp"
+
+namespace crutchgait::run {
+
+namespace {
+
+/// The stop file of the run; one that already exists would stop it before it starts.
+std::string stopFileOf(const gait::GaitConfig& config, const RunRequest& request) {
+  const bool from_request = !request.stop_file.empty();
+  const std::string path = from_request ? request.stop_file : config.solver.stop_file;
+  std::error_code ec;
+  if (!path.empty() && std::filesystem::exists(path, ec))
+    throw UserError(from_request ? "" : request.config_file,
+                    from_request ? request.stop_file_key : "solver.stop_file", "'" + path + "'",
+                    "a file that does not exist yet (the run stops when it appears)");
+  return path;
+}
+
+/// The configuration key an Ipopt option comes from.
+std::string configKeyOf(const std::string& ipopt_option) {
+  const std::string own_key = keyOfIpoptOption(ipopt_option);
+  return own_key.empty() ? "solver.ipopt." + ipopt_option : own_key;
+}
+
+/// Ipopt's options of `config` checked as a solve would check them, errors said of the configuration.
+void checkSolverOptions(const gait::GaitConfig& config, const std::string& config_file) {
+  try {
+    nlp::checkIpoptOptions(gait::ipoptOptionsFor(config));
+  } catch (const UserError& e) {
+    const std::string key = e.key() == "ipopt options" ? "solver.ipopt" : configKeyOf(e.key());
+    // An error about one value reads "... expected <expected>"; any other is a problem in words.
+    const std::string text = e.what();
+    const std::string tail = "expected " + e.expected();
+    const bool about_a_value =
+        text.size() >= tail.size() && text.compare(text.size() - tail.size(), tail.size(), tail) == 0;
+    if (about_a_value) throw UserError(config_file, key, e.value(), e.expected());
+    throw UserError::problem(config_file, key, e.expected());
+  }
+}
+
+/// A stop that came after the solver ended: the result says "interrupted", its stop reason what it was.
+void recordLateStop(gait::GaitResult& result, const std::string& signal) {
+  if (result.ocp.status == nlp::SolveStatus::Interrupted) return;
+  result.ocp.nlp.stop_reason = signal + " after the solve ended (" + result.status() + ")";
+  result.ocp.status = nlp::SolveStatus::Interrupted;
+  result.ocp.status_text = nlp::statusName(nlp::SolveStatus::Interrupted);
+  result.ocp.success = false;
+}
+
+}  // namespace
+
+void checkRun(const gait::GaitConfig& config, const std::string& config_file, const std::string& base_dir) {
+  checkSolverOptions(config, config_file);
+  gait::buildGaitProblem(config, base_dir);
+}
+
+RunOutcome runGait(const gait::GaitConfig& config, const RunRequest& request) {
+  const StopOnSignals stop_on_signals;
+  checkSolverOptions(config, request.config_file);
+  gait::GaitSolveOptions options;
+  options.base_dir = request.base_dir;
+  options.progress = request.progress;
+  options.stop_file = stopFileOf(config, request);
+  const bool from_request = !request.output.empty();
+  const ReservedFolder folder(
+      from_request ? request.output : config.output.folder, request.overwrite || config.output.overwrite,
+      from_request ? "" : request.config_file, from_request ? request.output_key : "output.folder");
+  if (request.progress)
+    *request.progress << "result folder: " << folder.path()
+                      << (folder.note().empty() ? "" : " (" + folder.note() + ")") << std::endl;
+  RunOutcome out;
+  out.result = gait::solveGait(config, options);
+  if (stopSignal() != 0) recordLateStop(out.result, stopSignalName());
+  writeResultFolder(out.result, folder.path());
+  out.folder = folder.path();
+  out.interrupted = stopSignal() != 0 || out.result.ocp.status == nlp::SolveStatus::Interrupted;
+  return out;
+}
+
+}  // namespace crutchgait::run
