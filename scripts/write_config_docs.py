@@ -27,8 +27,11 @@ injured_side = "left"
 The same file runs in Python (`crutchgait.load_config(path)`, `crutchgait.parse_config(text)`), in
 `crutchgait check CONFIG` and in the C++ program `crutchgait-solve`; one validator (C++) checks it before any
 solving and names the file, the key path and what was expected (unknown keys get the closest valid key
-suggested). Every result folder holds `config.toml`, the complete configuration as run (every key), which
-re-runs the same simulation.
+suggested). Every result folder holds `config.toml`, the complete configuration as run (every key, numbers
+in the shortest form that reads back to the same double, `model.file` and `guess.file` as absolute paths),
+which re-runs the same simulation from any working directory; both command lines also take the result
+folder or its `result.json` for it. `crutchgait check` and `crutchgait-solve --check` also read every file
+the configuration names and ask Ipopt whether it accepts the options, without solving.
 
 """
 

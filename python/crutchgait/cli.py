@@ -178,15 +178,45 @@ def _compare(args) -> int:
     return EXIT_OK
 
 
+def _positive_int(text: str) -> int:
+    """An argument that must be a whole number of at least 1."""
+    try:
+        value = int(text)
+    except ValueError:
+        value = 0
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"value '{text}': expected a whole number >= 1")
+    return value
+
+
+def _folder(text: str) -> str:
+    """An output folder argument: a name that is not an existing file."""
+    if not text:
+        raise argparse.ArgumentTypeError("value '': expected a folder name")
+    if Path(text).exists() and not Path(text).is_dir():
+        raise argparse.ArgumentTypeError(f"value '{text}': expected a folder (it is a file)")
+    return text
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse with every mistake in one line ("crutchgait animate: error: argument --fps: ..."), exit code
+    2, and the usage left to --help."""
+
+    def error(self, message: str):
+        self.exit(EXIT_USER_ERROR, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="crutchgait", description="Predictive simulation of crutch gait.")
+    parser = _Parser(prog="crutchgait", description="Predictive simulation of crutch gait.")
     sub = parser.add_subparsers(dest="command", required=True)
 
     info = sub.add_parser("info", help="versions, linear solvers, subjects and MTG sets")
     info.set_defaults(run=_info)
 
     demo = sub.add_parser("demo", help="the model demo: build, check, export and draw the default subject")
-    demo.add_argument("-o", "--output", default="results/demo", help="output folder (default: results/demo)")
+    demo.add_argument(
+        "-o", "--output", type=_folder, default="results/demo", help="output folder (default: results/demo)"
+    )
     demo.add_argument("--subject", default="female_160cm_60kg", help="reference subject")
     demo.set_defaults(run=_demo)
 
@@ -228,22 +258,26 @@ def build_parser() -> argparse.ArgumentParser:
 
     plot = sub.add_parser("plot", help="all figures of a result folder (PNG and PDF)")
     plot.add_argument("result_dir")
-    plot.add_argument("-o", "--output", help="output folder (default: RESULT_DIR/plots)")
+    plot.add_argument("-o", "--output", type=_folder, help="output folder (default: RESULT_DIR/plots)")
     plot.add_argument("--format", nargs="+", default=["png", "pdf"], choices=["png", "pdf", "svg"])
     plot.set_defaults(run=_plot)
 
     anim = sub.add_parser("animate", help="stick-figure animation (GIF and MP4) and a frame strip")
     anim.add_argument("result_dir")
-    anim.add_argument("-o", "--output", help="output folder (default: RESULT_DIR)")
-    anim.add_argument("--fps", type=int, default=20)
-    anim.add_argument("--frames", type=int, help="number of frames (default: every sample)")
+    anim.add_argument("-o", "--output", type=_folder, help="output folder (default: RESULT_DIR)")
+    anim.add_argument("--fps", type=_positive_int, default=20)
+    anim.add_argument("--frames", type=_positive_int, help="number of frames (default: every sample)")
     anim.add_argument("--no-mp4", action="store_true", help="GIF only")
     anim.set_defaults(run=_animate)
 
     comp = sub.add_parser("compare", help="overlay several results on the same axes")
     comp.add_argument("result_dirs", nargs="+", metavar="DIR")
     comp.add_argument(
-        "-o", "--output", default="results/compare", help="output folder (default: results/compare)"
+        "-o",
+        "--output",
+        type=_folder,
+        default="results/compare",
+        help="output folder (default: results/compare)",
     )
     comp.add_argument("--labels", nargs="+", help="legend label per result (default: folder names)")
     comp.set_defaults(run=_compare)

@@ -4,6 +4,7 @@ GRF per contact, and result.json as metadata."""
 from __future__ import annotations
 
 import json
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -33,7 +34,14 @@ def read_storage(path: str | Path) -> tuple[dict[str, str], list[str], np.ndarra
         else:
             raise ResultError(f"{path}: no 'endheader' line: not an OpenSim storage file")
         columns = f.readline().rstrip("\n").split("\t")
-        data = np.loadtxt(f, delimiter="\t", ndmin=2)
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")  # a table without rows is handled below, not warned of
+                data = np.loadtxt(f, delimiter="\t", ndmin=2)
+        except ValueError as e:
+            raise ResultError(
+                f"{path}: rows that are not {len(columns)} tab-separated numbers ({e})"
+            ) from None
     if data.size == 0:
         data = np.zeros((0, len(columns)))
     if data.shape[1] != len(columns):

@@ -3,7 +3,6 @@ the animation are added (unless the configuration turns them off)."""
 
 from __future__ import annotations
 
-import json
 import threading
 from pathlib import Path
 
@@ -24,33 +23,14 @@ def _is_toml_text(text: str) -> bool:
     return "=" in text and Path(text).suffix not in (".toml", ".json") and not Path(text).exists()
 
 
-def _result_json_config(path: Path) -> Path:
-    """The config.toml beside a result.json; a .json file that is no result is a UserError."""
-    try:
-        meta = json.loads(path.read_text()) if path.is_file() else None
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError):
-        meta = None
-    if not isinstance(meta, dict) or "format_version" not in meta or "config" not in meta:
-        raise _core.UserError(
-            f"{path}: expected a configuration (.toml), a result folder or its result.json (with "
-            "format_version and config)"
-        )
-    return path.parent / "config.toml"
-
-
 def _as_config(config) -> Config:
     if isinstance(config, Config):
         return config
     text = str(config)
     if _is_toml_text(text):
         return parse_config(text)
-    path = Path(text)
     # A past run re-runs exactly from its folder or its result.json: the config.toml written next to them.
-    if path.is_dir():
-        path = path / "config.toml"
-    elif path.suffix == ".json":
-        path = _result_json_config(path)
-    return load_config(path)
+    return load_config(_core.config_file_of(text))
 
 
 def _base_dir(cfg: Config) -> str:

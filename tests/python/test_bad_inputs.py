@@ -32,9 +32,10 @@ def fifo(tmp_path):
 @pytest.mark.parametrize("cli", CHECKS)
 @pytest.mark.parametrize("run", [check, solve], ids=["check", "solve"])
 def test_a_config_that_is_no_regular_file_is_refused_before_reading(cli, run, solve_program, tmp_path, fifo):
-    (tmp_path / "a_folder").mkdir()
-    if cli == "cpp":  # the Python command line takes a folder for a result folder: its config.toml
-        assert_user_error(run(cli, solve_program, tmp_path / "a_folder"), "a_folder", "is a folder")
+    (tmp_path / "a_folder").mkdir()  # a folder is taken for a result folder, to re-run
+    assert_user_error(run(cli, solve_program, tmp_path / "a_folder"), "a_folder", "holds no config.toml")
+    (tmp_path / "a_folder" / "config.toml").mkdir()
+    assert_user_error(run(cli, solve_program, tmp_path / "a_folder"), "config.toml", "is a folder")
     assert_user_error(run(cli, solve_program, fifo), "fifo.toml", "is a FIFO")
     assert_user_error(run(cli, solve_program, "/dev/zero"), "/dev/zero", "is a device")
     big = tmp_path / "big.toml"

@@ -84,3 +84,34 @@ def test_the_solve_summary_prints_nan_for_numbers_written_as_null(result_dir, tm
     (folder / "result.json").write_text(json.dumps(meta))
     _print_summary(load_result(folder))
     assert "objective nan = " in capsys.readouterr().out
+
+
+@pytest.mark.parametrize(
+    "args,fragment",
+    [
+        (["animate", "{result}", "--fps", "0", "--no-mp4"], "argument --fps: value '0'"),
+        (["animate", "{result}", "--frames", "-3", "--no-mp4"], "argument --frames: value '-3'"),
+        (["plot", "{result}", "-o", "{file}"], "expected a folder (it is a file)"),
+        (["animate", "{result}", "-o", "{file}"], "expected a folder (it is a file)"),
+        (["compare", "{result}", "-o", "{file}"], "expected a folder (it is a file)"),
+        (["demo", "-o", "{file}"], "expected a folder (it is a file)"),
+        (["plot", "{truncated}"], "coordinates.mot"),
+        (["nonsense"], "invalid choice: 'nonsense'"),
+        (["solve"], "the following arguments are required: config"),
+    ],
+)
+def test_misuse_is_one_line_and_exit_2(args, fragment, result_dir, tmp_path):
+    import shutil
+
+    a_file = tmp_path / "a_file"
+    a_file.write_text("x")
+    truncated = tmp_path / "truncated"
+    shutil.copytree(result_dir, truncated)
+    table = (truncated / "coordinates.mot").read_text()
+    (truncated / "coordinates.mot").write_text(table[: len(table) // 2])
+    values = {"result": result_dir, "file": a_file, "truncated": truncated}
+    p = run(*[a.format(**values) for a in args], cwd=tmp_path)
+    assert p.returncode == 2, p.stderr
+    assert len(p.stderr.strip().splitlines()) == 1 and "Traceback" not in p.stderr, p.stderr
+    assert fragment in p.stderr
+    assert a_file.read_text() == "x"

@@ -1,6 +1,7 @@
 // crutchgait-solve: the standalone command-line program (no Python needed at run time).
 //   crutchgait-solve CONFIG [-o DIR] [--overwrite] [--stop-file FILE]
-//                                                    solve and write the result folder
+//                                                    solve and write the result folder (CONFIG: a TOML
+//                                                    file, or a result folder or its result.json to re-run)
 //   crutchgait-solve --check CONFIG                  validate only
 //   crutchgait-solve --diagnose RESULT_OR_CONFIG [--derivatives]
 //                                                    why it fails: violations, dependent constraints, bounds
@@ -35,7 +36,8 @@ const char* kUsage =
     "       crutchgait-solve --check CONFIG\n"
     "       crutchgait-solve --diagnose RESULT_OR_CONFIG [--derivatives]\n"
     "       crutchgait-solve --write-reference-models DIR\n"
-    "       crutchgait-solve --version\n";
+    "       crutchgait-solve --version\n"
+    "CONFIG: a configuration file (TOML), or a result folder or its result.json (re-runs it)\n";
 
 int userError(const std::string& message) {
   std::cerr << "crutchgait-solve: " << message << "\n";
@@ -62,9 +64,10 @@ void printSummary(const crutchgait::gait::GaitResult& r, const std::string& fold
   std::cout << "\nresult: " << folder << "\n";
 }
 
-int solve(const std::string& config_path, crutchgait::run::RunRequest request) {
-  const crutchgait::StopOnSignals
-      stop_on_signals;  // from before the configuration is read: any stop is clean
+int solve(const std::string& argument, crutchgait::run::RunRequest request) {
+  // From before the configuration is read: a stop at any moment is clean.
+  const crutchgait::StopOnSignals stop_on_signals;
+  const std::string config_path = crutchgait::run::configFileOf(argument);
   const crutchgait::gait::GaitConfig config = crutchgait::run::readConfigFile(config_path);
   request.config_file = config_path;
   request.base_dir = baseDir(config_path);
@@ -109,9 +112,10 @@ int main(int argc, char** argv) {
     }
     if (args[0] == "--check") {
       if (args.size() != 2) return userError(std::string("--check takes one CONFIG\n") + kUsage);
-      const auto config = crutchgait::run::readConfigFile(args[1]);
-      crutchgait::run::checkRun(config, args[1], baseDir(args[1]));
-      std::cout << "OK: " << args[1] << " (" << crutchgait::gait::nameOf(config.gait.pattern) << ", "
+      const std::string path = crutchgait::run::configFileOf(args[1]);
+      const auto config = crutchgait::run::readConfigFile(path);
+      crutchgait::run::checkRun(config, path, baseDir(path));
+      std::cout << "OK: " << path << " (" << crutchgait::gait::nameOf(config.gait.pattern) << ", "
                 << crutchgait::gait::nameOf(config.actuation.type) << ", "
                 << crutchgait::gait::nameOf(config.model.dimension) << ")\n";
       return 0;

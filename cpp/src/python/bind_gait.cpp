@@ -94,6 +94,9 @@ py::list gaitPatterns(const std::string& injured_side) {
 }  // namespace
 
 void bindGait(py::module_& m) {
+  m.def("config_file_of", &run::configFileOf, py::arg("path"),
+        "The configuration file a run's argument names: itself, or a result folder's (or its result.json's) "
+        "config.toml (run::configFileOf).");
   m.def(
       "check_config",
       [](const std::string& toml, const std::string& source, const std::string& base_dir) {

@@ -1,6 +1,7 @@
 #include "crutchgait/run/gait_run.hpp"
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "crutchgait/gait/solve.hpp"
 #include "crutchgait/nlp/ipopt_solver.hpp"
@@ -9,6 +10,7 @@
 #include "crutchgait/run/result_folder.hpp"
 #include "crutchgait/stop_signals.hpp"
 #include "crutchgait/user_error.hpp"
+#include "crutchgait/user_file.hpp"
 
 namespace crutchgait::run {
 
@@ -48,6 +50,23 @@ void checkSolverOptions(const gait::GaitConfig& config, const std::string& confi
   }
 }
 
+/// `config` with its files as absolute paths.
+gait::GaitConfig withAbsoluteFiles(gait::GaitConfig config, const std::string& base_dir) {
+  for (std::string* file : {&config.model.file, &config.guess.file})
+    if (!file->empty())
+      *file = std::filesystem::absolute(gait::resolveConfigPath(*file, base_dir)).lexically_normal().string();
+  return config;
+}
+
+bool isResultDocument(const std::string& path) {
+  try {
+    const nlohmann::json document = nlohmann::json::parse(readUserFile(path, "result.json", kTableFileLimit));
+    return document.is_object() && document.contains("format_version") && document.contains("config");
+  } catch (const nlohmann::json::exception&) {
+    return false;
+  }
+}
+
 /// A stop that came after the solver ended: the result says "interrupted", its stop reason what it was.
 void recordLateStop(gait::GaitResult& result, const std::string& signal) {
   if (result.ocp.status == nlp::SolveStatus::Interrupted) return;
@@ -58,6 +77,23 @@ void recordLateStop(gait::GaitResult& result, const std::string& signal) {
 }
 
 }  // namespace
+
+std::string configFileOf(const std::string& path) {
+  const std::filesystem::path p(path);
+  std::error_code ec;
+  if (std::filesystem::is_directory(p, ec)) {
+    if (!std::filesystem::exists(p / "config.toml", ec))
+      throw UserError(path, "", "",
+                      "a configuration file, or a result folder (this folder holds no config.toml)");
+    return (p / "config.toml").string();
+  }
+  if (p.extension() != ".json") return path;
+  if (!isResultDocument(path))
+    throw UserError(path, "", "",
+                    "a configuration (.toml), a result folder or its result.json (with format_version and "
+                    "config)");
+  return (p.parent_path() / "config.toml").string();
+}
 
 void checkRun(const gait::GaitConfig& config, const std::string& config_file, const std::string& base_dir) {
   checkSolverOptions(config, config_file);
@@ -79,7 +115,7 @@ RunOutcome runGait(const gait::GaitConfig& config, const RunRequest& request) {
     *request.progress << "result folder: " << folder.path()
                       << (folder.note().empty() ? "" : " (" + folder.note() + ")") << std::endl;
   RunOutcome out;
-  out.result = gait::solveGait(config, options);
+  out.result = gait::solveGait(withAbsoluteFiles(config, request.base_dir), options);
   if (stopSignal() != 0) recordLateStop(out.result, stopSignalName());
   writeResultFolder(out.result, folder.path());
   out.folder = folder.path();

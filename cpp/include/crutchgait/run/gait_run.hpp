@@ -28,12 +28,19 @@ struct RunOutcome {
   bool interrupted = false;  ///< a signal or the stop file ended the run before its end
 };
 
+/// The configuration file a run's argument names: `path` itself, or for a result folder or its result.json
+/// (a JSON file with format_version and config) the config.toml in that folder, which re-runs it. A .json
+/// file that is no result is a UserError.
+std::string configFileOf(const std::string& path);
+
 /// What runGait would refuse, found without solving: the problem is built (the model, MTG and guess files
 /// are read) and Ipopt accepts the options and can use the linear solver. A UserError about an Ipopt
 /// option names `config_file` and the configuration key it came from.
 void checkRun(const gait::GaitConfig& config, const std::string& config_file, const std::string& base_dir);
 
-/// Claims the result folder (ReservedFolder), solves (gait::solveGait) and writes the folder. A stop
+/// Claims the result folder (ReservedFolder), solves (gait::solveGait) and writes the folder. The
+/// configuration's files (model.file, guess.file) are recorded as absolute paths, so the folder's
+/// config.toml re-runs the same problem from any working directory. A stop
 /// file that exists before the run, an option Ipopt rejects and every error of ReservedFolder are
 /// UserErrors thrown before any work. A signal that comes after the solver ended still gives a result with
 /// status "interrupted" (the solver's own status kept in its stop reason).
