@@ -51,5 +51,8 @@ def test_grid_row_is_a_physical_success_within_budget(results, name):
     failed = [c["name"] for c in r.physics_checks.values() if not c["passed"]]
     assert r.success, f"{name}: {r.status}; failed checks {failed}"
     assert r.metadata["iterations"] <= ITERATION_BUDGET
+    # Every solve of the run is recorded; the budget counts them all (a continuation's stages included).
+    assert r.stages[0]["name"] == "direct"
+    assert sum(s["iterations"] for s in r.stages) == r.iterations
     terms = r.metadata["objective_terms"]
     assert all(v >= 0.0 for v in terms.values()), terms
