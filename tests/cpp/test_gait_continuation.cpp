@@ -47,6 +47,13 @@ TEST_CASE("continuation path: from the reference gait to the target in steps of 
   }
 }
 
+TEST_CASE("stall rule: a violation above 10 through the first 100 iterations, and only that") {
+  CHECK_FALSE(gait::kStallRule.stalled(99, 1e3));  // too early to tell
+  CHECK(gait::kStallRule.stalled(100, 10.5));
+  CHECK_FALSE(gait::kStallRule.stalled(100, 9.5));  // came below once: progressing
+  CHECK_FALSE(gait::kStallRule.stalled(250, 0.3));
+}
+
 TEST_CASE("a direct solve that stalls reaches the target through the neighbour, warm-started") {
   // 20 intervals keep it quick; 3 direct iterations cannot converge, so the run turns to continuation.
   const gait::GaitConfig config =
@@ -56,6 +63,7 @@ TEST_CASE("a direct solve that stalls reaches the target through the neighbour, 
   REQUIRE(r.stages.size() == 3);
   CHECK(r.stages[0].name == "direct");
   CHECK(r.stages[0].iterations == 3);
+  CHECK(r.stages[0].status == "maximum iterations");
   CHECK_FALSE(r.stages[0].success);
   CHECK(r.stages[1].name == "neighbour");
   CHECK(r.stages[1].speed == 0.6);

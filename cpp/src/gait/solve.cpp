@@ -3,6 +3,9 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cppad/configure.hpp>
+#include <limits>
+#include <memory>
+#include <sstream>
 
 #include "crutchgait/gait/continuation.hpp"
 #include "crutchgait/gait/guess.hpp"
@@ -173,16 +176,38 @@ struct StageRun {
   std::unique_ptr<GaitProblem> problem;
   GaitResult result;
   SolveStage stage;
+  bool stalled = false;  ///< stopped by the stall rule, not by the user
 };
 
+/// Stopped by the user (the callback or the stop file), not by the stall rule.
 bool interrupted(const StageRun& s) {
-  return s.result.ocp.status == nlp::SolveStatus::Interrupted;
+  return s.result.ocp.status == nlp::SolveStatus::Interrupted && !s.stalled;
+}
+
+/// The user's callback, and the stall rule when `watch` is set (`stalled` tells which of them stopped).
+std::function<bool(const nlp::IterationRecord&)> stallWatch(const GaitSolveOptions& options, bool watch,
+                                                            bool& stalled) {
+  auto least = std::make_shared<double>(std::numeric_limits<double>::infinity());
+  return [&options, watch, &stalled, least](const nlp::IterationRecord& r) {
+    if (options.on_iteration && !options.on_iteration(r)) return false;
+    *least = std::min(*least, r.primal_infeasibility);
+    stalled = watch && kStallRule.stalled(r.iteration, *least);
+    return !stalled;
+  };
+}
+
+std::string stallText() {
+  std::ostringstream s;
+  s << "stalled (constraint violation above " << kStallRule.violation << " for the first "
+    << kStallRule.iterations << " iterations)";
+  return s.str();
 }
 
 /// Solves `config` once, within `stage.iteration_limit` iterations; from `warm_start` when given (a
 /// continuation stage), else from the configuration's own guess.
 StageRun runStage(const GaitConfig& config, SolveStage stage,
-                  const std::optional<nlp::NlpIterate>& warm_start, const GaitSolveOptions& options) {
+                  const std::optional<nlp::NlpIterate>& warm_start, const GaitSolveOptions& options,
+                  bool watch_stall = false) {
   StageRun run;
   run.problem = buildGaitProblem(config, options.base_dir);
   nlp::OcpSolveOptions solve;
@@ -192,10 +217,11 @@ StageRun runStage(const GaitConfig& config, SolveStage stage,
   solve.solver.progress = options.progress;
   solve.solver.progress_every = options.progress_every;
   solve.solver.stop_file = options.stop_file;
-  solve.solver.on_iteration = options.on_iteration;
+  solve.solver.on_iteration = stallWatch(options, watch_stall, run.stalled);
   solve.warm_start = warm_start ? warm_start : run.problem->warm_start;
   const nlp::OcpResult ocp = nlp::solveOcp(run.problem->ocp, {run.problem->mesh}, run.problem->guess, solve);
   run.result = gaitResultFrom(*run.problem, ocp);
+  if (run.stalled) run.result.ocp.status_text = stallText();
   stage.iterations = ocp.iterations;
   stage.seconds = ocp.nlp.timing.total;
   stage.status = run.result.status();
@@ -225,7 +251,8 @@ GaitResult solveGait(const GaitConfig& config, const GaitSolveOptions& options) 
   const std::vector<GaitConfig> path = automatic ? continuationPath(config) : std::vector<GaitConfig>{};
   // Without an easier neighbour there is nothing to turn to: the direct solve gets the whole budget.
   const int direct_limit = path.empty() ? budget : std::min(budget, config.solver.direct_iterations);
-  StageRun direct = runStage(config, stageOf(config, "direct", direct_limit), std::nullopt, options);
+  StageRun direct =
+      runStage(config, stageOf(config, "direct", direct_limit), std::nullopt, options, !path.empty());
   std::vector<SolveStage> stages{direct.stage};
   if (path.empty() || direct.result.success() || interrupted(direct)) {
     direct.result.stages = stages;

@@ -388,7 +388,9 @@ const std::vector<Field>& fields() {
             "solver.direct_iterations", [](auto& c) -> auto& { return c.solver.direct_iterations; }, 1,
             1000000,
             "With continuation = auto: the iterations the direct solve may take before the run turns to "
-            "continuation (a direct solve that has not converged by then is taken as stalled). A "
+            "continuation (a direct solve that has not converged by then is taken as stalled; so is one "
+            "whose "
+            "constraint violation stayed above 10 for its first 100 iterations). A "
             "configuration at the reference speed, stride and weight-bearing limits has no easier neighbour: "
             "its direct solve may take every iteration."),
         stringField(

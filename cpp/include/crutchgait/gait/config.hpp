@@ -88,7 +88,7 @@ struct SolverConfig {
   double tolerance = 1e-6;
   int max_iterations = 3000;  ///< Ipopt iterations of the whole run, every continuation stage included
   ContinuationMode continuation = ContinuationMode::Auto;
-  int direct_iterations = 200;  ///< auto: the direct solve's share of max_iterations before continuation
+  int direct_iterations = 300;  ///< auto: the direct solve's share of max_iterations before continuation
   std::string linear_solver = "mumps";
   std::string hessian = "exact";  ///< exact, limited-memory
   int print_level = 0;            ///< Ipopt print_level; our own progress lines are always printed

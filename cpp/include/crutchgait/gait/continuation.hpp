@@ -34,6 +34,18 @@ std::vector<GaitConfig> continuationPath(const GaitConfig& target);
 /// The number of steps from `from` to `to` under that rule (at least 1).
 int continuationSteps(const GaitConfig& from, const GaitConfig& to);
 
+/// When a direct solve under continuation has lost its way: its (scaled) constraint violation has not once
+/// fallen below `violation` within its first `iterations` iterations. On the robustness grid the solves that
+/// did so needed 600 iterations and more; every other solve was below 0.5 by then.
+struct StallRule {
+  int iterations = 100;
+  double violation = 10.0;
+  bool stalled(int iteration, double least_violation) const {
+    return iteration >= iterations && least_violation > violation;
+  }
+};
+inline constexpr StallRule kStallRule{};
+
 /// Convergence tolerance of the stages before the target: they only need to bring the next stage close.
 inline constexpr double kIntermediateTolerance = 1e-3;
 
