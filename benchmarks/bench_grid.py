@@ -1,10 +1,11 @@
 """Benchmark of robustness across virtual patients (not a test): the grid of benchmarks/grid.py.
 
 Solves every configuration of the grid from the default guess with default settings, one
-`crutchgait-solve` process per configuration, and prints per configuration its status, Ipopt iterations
-(against the budget), solve time, failed physics checks, the smallest objective term (every term must be
-non-negative) and the joint that spends the longest within 1 degree of a range limit. Then the totals: how
-many are a success (converged and physical) within the iteration budget.
+`crutchgait-solve` process per configuration, and prints per configuration its status, the solves it took
+(direct, or the iterations of each continuation stage), Ipopt iterations in all (against the budget), solve
+time, failed physics checks, the smallest objective term (every term must be non-negative) and the joint
+that spends the longest within 1 degree of a range limit. Then the totals: how many are a success
+(converged and physical) within the iteration budget.
 
 Run:   python benchmarks/bench_grid.py [--only SUBSTRING ...] [--ci] [--jobs N] [--keep DIR] [--set K=V ...]
        (--ci: the rows that also run as tests; --jobs: solves at a time, default 1 — iterations do not
@@ -33,6 +34,14 @@ def solve_case(program: str, case: GridCase, out_root: Path, settings: dict) -> 
     return run_config(program, config, out_root / case.name)
 
 
+def solve_path(r: dict) -> str:
+    """'direct', or the iterations of each stage of a continuation: '100+130+93'."""
+    stages = r.get("stages", [])
+    if len(stages) <= 1:
+        return "direct"
+    return "+".join(str(s["iterations"]) for s in stages)
+
+
 def row_text(case: GridCase, r: dict) -> str:
     if "iterations" not in r:
         return f"{case.name:52s} {r['status']}"
@@ -40,7 +49,8 @@ def row_text(case: GridCase, r: dict) -> str:
     smallest = min(r["objective_terms"].values(), default=0.0)
     verdict = "ok" if r["success"] and r["iterations"] <= ITERATION_BUDGET else "FAIL"
     return (
-        f"{case.name:52s} {verdict:>4s} {r['solver_status']:>18s} {r['iterations']:5d}"
+        f"{case.name:52s} {verdict:>4s} {r['solver_status'][:18]:>18s} {solve_path(r):>14s}"
+        f" {r['iterations']:5d}"
         f" {r['solve_time_s']:7.1f} {smallest:10.3g} {worst_joint(r):>24s}  {','.join(failed) or '-'}"
     )
 
@@ -62,7 +72,7 @@ def main() -> int:
     (out_root / "configs").mkdir(parents=True, exist_ok=True)
     print(f"robustness grid: {len(cases)} configurations ({program}; results in {out_root})")
     print(
-        f"{'configuration':52s} {'':>4s} {'solver status':>18s} {'iter':>5s} {'time s':>7s}"
+        f"{'configuration':52s} {'':>4s} {'solver status':>18s} {'solves':>14s} {'iter':>5s} {'time s':>7s}"
         f" {'min term':>10s} {'longest at a limit':>24s}  failed checks"
     )
     with ThreadPoolExecutor(max_workers=max(args.jobs, 1)) as pool:
