@@ -11,14 +11,15 @@
 
 namespace crutchgait::gait {
 
-namespace {
-
-/// Mean over the cycle of a quantity at the state nodes (trapezoid rule on the node times).
-double cycleMean(const Eigen::VectorXd& t, const Eigen::VectorXd& v) {
+double cycleMean(const Eigen::VectorXd& time, const Eigen::VectorXd& v) {
+  if (time.size() < 2 || time(time.size() - 1) == time(0)) return v.size() ? v.mean() : 0.0;
   double integral = 0.0;
-  for (Eigen::Index k = 0; k + 1 < t.size(); ++k) integral += 0.5 * (v[k] + v[k + 1]) * (t[k + 1] - t[k]);
-  return integral / (t[t.size() - 1] - t[0]);
+  for (Eigen::Index k = 1; k < time.size(); ++k)
+    integral += 0.5 * (v(k) + v(k - 1)) * (time(k) - time(k - 1));
+  return integral / (time(time.size() - 1) - time(0));
 }
+
+namespace {
 
 /// Mean of a residual column over the cycle (0 when the model has no such root coordinate).
 double meanResidual(const GaitResult& r, const std::string& name) {

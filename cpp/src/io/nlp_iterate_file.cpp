@@ -17,13 +17,6 @@ namespace {
 constexpr const char* kHeader = "kind,name,s,value,lambda,z_L,z_U";
 constexpr int kFields = 7;
 
-std::string quoted(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
-  std::string out = "\"";
-  for (char ch : text) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
-  return out + "\"";
-}
-
 /// A number, or "" for NaN (an entry without a node).
 std::string optionalNumber(double v) {
   return std::isnan(v) ? std::string() : detail::number(v);
@@ -31,8 +24,8 @@ std::string optionalNumber(double v) {
 
 void writeEntry(std::ostringstream& out, const char* kind, const std::string& name, double s, double value,
                 const std::string& multipliers) {
-  out << kind << ',' << quoted(name) << ',' << optionalNumber(s) << ',' << detail::number(value) << ','
-      << multipliers << '\n';
+  out << kind << ',' << detail::csvField(name) << ',' << optionalNumber(s) << ',' << detail::number(value)
+      << ',' << multipliers << '\n';
 }
 
 /// The fields of one CSV line (RFC 4180 quoting; no line breaks inside fields).

@@ -274,18 +274,11 @@ std::string unitSuffix(const std::string& unit) {
   return out;
 }
 
-std::string csvField(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
-  std::string out = "\"";
-  for (char ch : text) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
-  return out + "\"";
-}
-
 std::string csvText(const Table& t) {
   std::ostringstream out;
   for (size_t c = 0; c < t.columns.size(); ++c)
     out << (c ? "," : "")
-        << csvField(t.columns[c] + (t.units[c].empty() ? "" : "_" + unitSuffix(t.units[c])));
+        << io::detail::csvField(t.columns[c] + (t.units[c].empty() ? "" : "_" + unitSuffix(t.units[c])));
   out << "\n";
   for (Eigen::Index i = 0; i < t.values.rows(); ++i) {
     for (Eigen::Index j = 0; j < t.values.cols(); ++j)
@@ -321,15 +314,6 @@ Json configJson(const gait::GaitConfig& config) {
   std::ostringstream text;
   text << toml::json_formatter{toml::parse(configToToml(config))};
   return Json::parse(text.str());
-}
-
-/// Mean over the cycle (trapezoidal rule in time) of a sampled signal.
-double cycleMean(const Eigen::VectorXd& time, const Eigen::VectorXd& v) {
-  if (time.size() < 2 || time(time.size() - 1) == time(0)) return v.size() ? v.mean() : 0.0;
-  double integral = 0.0;
-  for (Eigen::Index k = 1; k < time.size(); ++k)
-    integral += 0.5 * (v(k) + v(k - 1)) * (time(k) - time(k - 1));
-  return integral / (time(time.size() - 1) - time(0));
 }
 
 double ratio(double value, double reference) {
@@ -406,13 +390,13 @@ Json contactSummaries(const GaitResult& r, const multibody::Model& model, Json& 
         {"vertical_bw", number(ratio(peak, r.body_weight_n))},
         {"time_s", n ? r.time(at) : 0.0},
         {"gait_cycle_percent", duration > 0 ? 100.0 * (r.time(at) - r.time(0)) / duration : 0.0}};
-    const double mean_y = cycleMean(r.time, c.force.col(1));
+    const double mean_y = gait::cycleMean(r.time, c.force.col(1));
     per_contact[c.name] = {{"vertical_n", number(mean_y)},
                            {"vertical_sw", number(ratio(mean_y, r.system_weight_n))}};
     total_x += c.force.col(0);
     total_y += c.force.col(1);
   }
-  const double mean_x = cycleMean(r.time, total_x), mean_y = cycleMean(r.time, total_y);
+  const double mean_x = gait::cycleMean(r.time, total_x), mean_y = gait::cycleMean(r.time, total_y);
   mean_grf = {{"vertical_n", number(mean_y)},
               {"vertical_sw", number(ratio(mean_y, r.system_weight_n))},
               {"horizontal_n", number(mean_x)},

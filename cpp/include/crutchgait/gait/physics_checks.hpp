@@ -40,6 +40,10 @@ std::vector<JointLimitTime> jointLimitTimes(const GaitResult& result,
 /// Fills result.physics_checks, result.joint_limits and the joint-limit warnings of result.warnings.
 void assessPhysics(GaitResult& result, const PhysicsTolerances& tolerances = {});
 
+/// Mean over the cycle of a quantity sampled at `time` (trapezoid rule); the plain mean when the samples
+/// span no time.
+double cycleMean(const Eigen::VectorXd& time, const Eigen::VectorXd& v);
+
 /// "all 9 physics checks passed" or the failed ones, one per line.
 std::string physicsSummary(const std::vector<PhysicsCheck>& checks);
 

@@ -1,5 +1,5 @@
-// Text helpers of the file writers (model exporters, result folder): lossless number text, XML escaping,
-// unique names, file output.
+// Text helpers of the file writers (model exporters, result folder): lossless number text, CSV and XML
+// escaping, unique names, file output.
 #pragma once
 
 #include <Eigen/Core>
@@ -13,6 +13,10 @@ std::string number(double value);
 
 /// "x y z" with number() for each component.
 std::string vector3(const Eigen::Vector3d& v);
+
+/// A CSV field: `text` as it is, or in double quotes (inner quotes doubled) when it holds a comma, a quote
+/// or a line break (RFC 4180).
+std::string csvField(const std::string& text);
 
 /// Text safe inside an XML attribute value or element.
 std::string xmlEscape(const std::string& text);
