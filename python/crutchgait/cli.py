@@ -51,7 +51,23 @@ def _info(_args) -> int:
         print("MTG sets: " + ", ".join(s for s in sets if not s.startswith("passive_")))
         print("passive-torque sets: " + ", ".join(s for s in sets if s.startswith("passive_")))
     print(f"result format version: {_core.RESULT_FORMAT_VERSION}")
+    if _args.config:
+        _print_weakness_names(Path(_args.config))
     return EXIT_OK
+
+
+def _print_weakness_names(config: Path) -> None:
+    """The names [actuation.weakness] accepts for the configuration's model: muscle group and generator."""
+    from . import _core
+    from .config import load_config
+
+    summary = load_config(config).summary()  # a bad configuration is a user error before the model is built
+    text = config.read_text()
+    names = _core.weakness_names(text, str(config), str(config.parent))
+    print(f"\nmuscle groups of {summary.split(',')[0]} ([actuation.weakness] takes either name):")
+    width = max(len(group) for group, _ in names)
+    for group, generator in names:
+        print(f"  {group:{width}s}  \"{generator}\"")
 
 
 def _demo(args) -> int:
@@ -167,7 +183,10 @@ def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="crutchgait", description="Predictive simulation of crutch gait.")
     sub = parser.add_subparsers(dest="command", required=True)
 
-    info = sub.add_parser("info", help="versions, linear solvers, subjects and MTG sets")
+    info = sub.add_parser(
+        "info", help="versions, linear solvers, subjects and MTG sets; with CONFIG its model's muscle groups"
+    )
+    info.add_argument("config", nargs="?", help="a configuration: list its model's muscle groups and generators")
     info.set_defaults(run=_info)
 
     demo = sub.add_parser("demo", help="the model demo: build, check, export and draw the default subject")

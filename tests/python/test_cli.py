@@ -28,6 +28,16 @@ def test_info():
     assert "MTG sets:" in p.stdout and "anderson2007" in p.stdout
 
 
+def test_info_lists_the_muscle_groups_of_a_configuration(tmp_path):
+    config = tmp_path / "mtg.toml"
+    config.write_text('[actuation]\ntype = "mtg"\n')
+    p = run("info", config)
+    assert p.returncode == 0, p.stderr
+    rows = dict(line.split() for line in p.stdout.splitlines() if line.startswith("  "))
+    assert rows["knee_extension_r"] == '"knee_angle_r:extension"'
+    assert rows["back_flexion"] == '"lumbar_extension:flexion"'
+
+
 def test_check_ok_and_errors(tmp_path):
     good = tmp_path / "good.toml"
     good.write_text('[gait]\npattern = "three-point"\n')

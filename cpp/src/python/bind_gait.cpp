@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "bindings.hpp"
+#include "crutchgait/gait/actuation/weakness_groups.hpp"
 #include "crutchgait/gait/pattern.hpp"
 #include "crutchgait/gait/solve.hpp"
 #include "crutchgait/run/config_file.hpp"
@@ -55,9 +56,18 @@ py::dict solveConfig(const std::string& toml, const std::string& source, const s
   out["folder"] = folder;
   out["success"] = result.success();
   out["status"] = result.status();
-  out["iterations"] = result.ocp.iterations;
+  out["iterations"] = result.totalIterations();
   out["objective"] = result.ocp.objective;
-  out["solve_time_s"] = result.ocp.nlp.timing.total;
+  out["solve_time_s"] = result.totalSolveSeconds();
+  return out;
+}
+
+/// (muscle group, generator) of every MTG generator of the model a configuration builds.
+std::vector<std::pair<std::string, std::string>> weaknessNames(const std::string& toml, const std::string& source,
+                                                               const std::string& base_dir) {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const gait::WeaknessGroup& g : gait::weaknessGroupsFor(run::parseConfigToml(toml, source), base_dir))
+    out.emplace_back(g.name, g.generator);
   return out;
 }
 
@@ -91,6 +101,9 @@ py::list gaitPatterns(const std::string& injured_side) {
 void bindGait(py::module_& m) {
   m.def("gait_patterns", &gaitPatterns, py::arg("injured_side") = "right",
         "Every gait pattern with its contact schedule (swing windows per contact, fractions of the cycle).");
+  m.def("weakness_names", &weaknessNames, py::arg("toml"), py::arg("source"), py::arg("base_dir"),
+        "(muscle group, generator) of every MTG generator of the configuration's model: the names "
+        "[actuation.weakness] accepts.");
   m.def("solve_config", &solveConfig, py::arg("toml"), py::arg("source"), py::arg("base_dir"),
         py::arg("output"), py::arg("overwrite"), py::arg("progress"),
         "Validate, solve and write the result folder of a configuration given as TOML text.");

@@ -3,6 +3,7 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -13,6 +14,7 @@
 #include "crutchgait/biomech/human_model.hpp"
 #include "crutchgait/gait/pattern.hpp"
 #include "crutchgait/io/closest_name.hpp"
+#include "crutchgait/io/xml_text.hpp"
 
 namespace crutchgait::run {
 
@@ -23,12 +25,10 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+/// TOML text of a number that reads back to the same double (shortest round-trip form), always a float.
 std::string number(double v) {
-  std::ostringstream s;
-  s.precision(15);
-  s << v;
-  std::string out = s.str();
-  if (out.find_first_of(".eE") == std::string::npos && std::isfinite(v)) out += ".0";
+  std::string out = io::detail::number(v);
+  if (out.find_first_of(".eEin") == std::string::npos) out += ".0";  // "inf"/"nan" are TOML floats
   return out;
 }
 
@@ -36,6 +36,14 @@ std::string quoted(const std::string& s) {
   std::ostringstream out;
   out << toml::value<std::string>(s);
   return out.str();
+}
+
+/// A TOML key: bare when it may be (letters, digits, '_' and '-'), else quoted ("knee_angle_r:extension").
+std::string tomlKey(const std::string& key) {
+  const bool bare = !key.empty() && std::all_of(key.begin(), key.end(), [](char ch) {
+    return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-';
+  });
+  return bare ? key : quoted(key);
 }
 
 std::string joined(const std::vector<std::string>& items) {
@@ -162,8 +170,11 @@ Field weaknessField() {
   const std::string path = "actuation.weakness";
   return {path,
           "table",
-          "generator name = scale factor > 0",
-          "Patient weakness: scale the maximum torque of MTG generators, e.g. knee_extension_r = 0.5.",
+          "muscle group or generator name = scale factor > 0",
+          "Patient weakness: scales the maximum active torque of MTG generators, named by muscle group "
+          "(<joint>_<direction>_<side>: knee_extension_r = 0.5, hip_abduction_l, ankle_plantarflexion_r, "
+          "shoulder_flexion_r, back_extension) or by generator (\"knee_angle_r:extension\" = 0.5, quoted); "
+          "`crutchgait info` lists both for a model.",
           [=](const toml::node& node, GaitConfig& c, const std::string& file) {
             const toml::table* t = node.as_table();
             if (!t) wrongType(file, path, "a table of generator = factor", node);
@@ -178,7 +189,7 @@ Field weaknessField() {
           [](const GaitConfig& c) {
             std::string out = "{";
             for (const auto& [k, v] : c.actuation.weakness)
-              out += (out.size() > 1 ? ", " : " ") + k + " = " + number(v);
+              out += (out.size() > 1 ? ", " : " ") + tomlKey(k) + " = " + number(v);
             return out + (out.size() > 1 ? " }" : "}");
           }};
 }
@@ -207,7 +218,7 @@ Field ipoptField() {
           [](const GaitConfig& c) {
             std::string out = "{";
             for (const auto& [k, v] : c.solver.ipopt) {
-              out += (out.size() > 1 ? ", " : " ") + k + " = ";
+              out += (out.size() > 1 ? ", " : " ") + tomlKey(k) + " = ";
               if (const auto* s = std::get_if<std::string>(&v))
                 out += quoted(*s);
               else if (const auto* i = std::get_if<int>(&v))

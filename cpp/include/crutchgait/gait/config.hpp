@@ -39,7 +39,8 @@ struct ActuationConfig {
   double residual_moment_bound = 5.0;  ///< N m, pelvis rotations
   double max_torque = 300.0;           ///< N m, bound of ideal joint torques
   bool passive_torques = true;         ///< range-limit torques and damping at every actuated joint
-  std::map<std::string, double> weakness;  ///< MTG generator name -> scale of its maximum torque
+  std::map<std::string, double>
+      weakness;  ///< muscle group or MTG generator name -> scale of its maximum torque
   /// The residual actuator bound of a pelvis translation (N) or rotation (N m).
   double residualBound(bool translation) const {
     return translation ? residual_force_bound : residual_moment_bound;

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "crutchgait/biomech/human_model.hpp"
+#include "crutchgait/gait/actuation/weakness_groups.hpp"
 #include "crutchgait/gait/config.hpp"
 #include "crutchgait/gait/result.hpp"
 #include "crutchgait/io/paths.hpp"
@@ -129,7 +130,7 @@ std::vector<biomech::MtgPair> mtgPairsFor(const GaitConfig& config, const multib
       pair.damping = 0.0;
       pair.generator_passive = false;
     }
-  biomech::applyWeakness(pairs, config.actuation.weakness);
+  biomech::applyWeakness(pairs, generatorWeakness(weaknessGroups(model, pairs), config.actuation.weakness));
   return pairs;
 }
 
