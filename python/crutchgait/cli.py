@@ -67,7 +67,7 @@ def _print_weakness_names(config: Path) -> None:
     print(f"\nmuscle groups of {summary.split(',')[0]} ([actuation.weakness] takes either name):")
     width = max(len(group) for group, _ in names)
     for group, generator in names:
-        print(f"  {group:{width}s}  \"{generator}\"")
+        print(f'  {group:{width}s}  "{generator}"')
 
 
 def _demo(args) -> int:
@@ -186,7 +186,7 @@ def build_parser() -> argparse.ArgumentParser:
     info = sub.add_parser(
         "info", help="versions, linear solvers, subjects and MTG sets; with CONFIG its model's muscle groups"
     )
-    info.add_argument("config", nargs="?", help="a configuration: list its model's muscle groups and generators")
+    info.add_argument("config", nargs="?", help="a configuration: list its muscle groups and generators")
     info.set_defaults(run=_info)
 
     demo = sub.add_parser("demo", help="the model demo: build, check, export and draw the default subject")

@@ -32,8 +32,10 @@ Extensor kneeExtensor(const gait::GaitConfig& config, const gait::GaitResult& r)
   for (const biomech::MtgPair& p : gait::mtgPairsFor(config, model, actuated, r.body_weight_n / 9.80665))
     if (p.coordinate == "knee_angle_l") {
       const bool positive = p.positive.name == "knee_angle_l:extension";
-      return {p, r.mtg_components.column(positive ? "knee_angle_l:active_positive" : "knee_angle_l:active_negative"),
-              positive};
+      return {
+          p,
+          r.mtg_components.column(positive ? "knee_angle_l:active_positive" : "knee_angle_l:active_negative"),
+          positive};
     }
   FAIL("no knee_angle_l generator pair");
   return {};
@@ -45,7 +47,8 @@ double peakExtension(const gait::GaitResult& r, const Extensor& e) {
 
 }  // namespace
 
-TEST_CASE("weak healthy-knee extensors (knee_extension_l = 0.5): within their capacity, and the gait adapts") {
+TEST_CASE(
+    "weak healthy-knee extensors (knee_extension_l = 0.5): within their capacity, and the gait adapts") {
   const gait::GaitConfig strong = run::parseConfigToml(kPatient, "strong.toml");
   const gait::GaitConfig weak =
       run::parseConfigToml(kPatient + "[actuation.weakness]\nknee_extension_l = 0.5\n", "weak.toml");
@@ -60,7 +63,8 @@ TEST_CASE("weak healthy-knee extensors (knee_extension_l = 0.5): within their ca
   for (Eigen::Index k = 0; k < w.time.size(); ++k) {
     // Full activation of the weakened generator at this sample's angle and speed: its capacity.
     const double angle = w.coordinates.values(k, q), speed = w.speeds.values(k, q);
-    const auto full = biomech::mtgTorque<double>(e.pair, e.positive ? 1.0 : 0.0, e.positive ? 0.0 : 1.0, angle, speed);
+    const auto full =
+        biomech::mtgTorque<double>(e.pair, e.positive ? 1.0 : 0.0, e.positive ? 0.0 : 1.0, angle, speed);
     const double capacity = std::abs(e.positive ? full.active_positive : full.active_negative);
     CHECK(std::abs(w.mtg_components.values(k, e.component)) <= capacity + 1e-6);
   }

@@ -63,7 +63,8 @@ py::dict solveConfig(const std::string& toml, const std::string& source, const s
 }
 
 /// (muscle group, generator) of every MTG generator of the model a configuration builds.
-std::vector<std::pair<std::string, std::string>> weaknessNames(const std::string& toml, const std::string& source,
+std::vector<std::pair<std::string, std::string>> weaknessNames(const std::string& toml,
+                                                               const std::string& source,
                                                                const std::string& base_dir) {
   std::vector<std::pair<std::string, std::string>> out;
   for (const gait::WeaknessGroup& g : gait::weaknessGroupsFor(run::parseConfigToml(toml, source), base_dir))
