@@ -3,7 +3,8 @@
 Exit codes: 0 success (`diagnose`: it ran, whatever it found), 2 user error (bad configuration, arguments
 or missing files: a message, no traceback), 3 no success (`solve`): the solver did not converge, or it
 converged to a result that fails a physics check (the result folder is written either way, with its
-status)."""
+status), 130 (`solve`) Ctrl-C during the plots or the animation (the summary is printed before them; the
+finished files stay and result.json lists the others)."""
 
 from __future__ import annotations
 
@@ -17,6 +18,7 @@ from ._core import UserError  # a mistake of the user: reported as one line, exi
 EXIT_OK = 0
 EXIT_USER_ERROR = 2
 EXIT_SOLVER_FAILURE = 3
+EXIT_INTERRUPTED = 130  # Ctrl-C during post-processing (128 + SIGINT, as shells report it)
 
 
 def models_dir() -> Path | None:
@@ -62,15 +64,24 @@ def _demo(args) -> int:
 
 
 def _solve(args) -> int:
+    from .postprocess import PostprocessingInterrupted
     from .solve import solve
 
-    result = solve(
-        args.config,
-        args.output,
-        overwrite=args.overwrite,
-        plots=False if args.no_plots else None,
-        animation=False if args.no_animation else None,
-    )
+    try:
+        result = solve(
+            args.config,
+            args.output,
+            overwrite=args.overwrite,
+            plots=False if args.no_plots else None,
+            animation=False if args.no_animation else None,
+            on_solved=_print_summary,
+        )
+    except PostprocessingInterrupted:
+        return EXIT_INTERRUPTED  # the summary and the interruption's line are printed
+    return EXIT_OK if result.success else EXIT_SOLVER_FAILURE
+
+
+def _print_summary(result):
     m = result.metadata
     if len(result.stages) > 1:
         print("solves of this run:")
@@ -105,7 +116,6 @@ def _solve(args) -> int:
     for warning in m.get("warnings", []):
         print(f"warning: {warning}")
     print(f"result: {result.path}")
-    return EXIT_OK if result.success else EXIT_SOLVER_FAILURE
 
 
 def _check(args) -> int:
@@ -143,7 +153,7 @@ def _animate(args) -> int:
 
     result = _load(args.result_dir)
     formats = ["gif"] if args.no_mp4 else ["gif", "mp4"]
-    files = animate(result, args.output, fps=args.fps, frames=args.frames, formats=formats)
+    files = animate(result, args.output, fps=args.fps, speed=args.speed, frames=args.frames, formats=formats)
     strip = frame_strip(result, Path(args.output) / "frames.png" if args.output else None)
     for path in [*files["written"], strip]:
         print(f"wrote {path}")
@@ -161,6 +171,22 @@ def _compare(args) -> int:
     written = compare(results, args.output, labels=args.labels)
     print(f"wrote {len(written)} files into {args.output}")
     return EXIT_OK
+
+
+def _positive(convert):
+    """An argparse type: the text as `convert` (int or float), which must be positive."""
+    noun = "an integer" if convert is int else "a number"
+
+    def parse(text: str):
+        try:
+            value = convert(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"'{text}' is not {noun}") from None
+        if not value > 0:
+            raise argparse.ArgumentTypeError(f"{text}: expected a positive {noun.split()[1]}")
+        return value
+
+    return parse
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -212,8 +238,13 @@ def build_parser() -> argparse.ArgumentParser:
     anim = sub.add_parser("animate", help="stick-figure animation (GIF and MP4) and a frame strip")
     anim.add_argument("result_dir")
     anim.add_argument("-o", "--output", help="output folder (default: RESULT_DIR)")
-    anim.add_argument("--fps", type=int, default=20)
-    anim.add_argument("--frames", type=int, help="number of frames (default: every sample)")
+    anim.add_argument("--fps", type=_positive(float), default=20, help="frames per second (default: 20)")
+    anim.add_argument(
+        "--speed", type=_positive(float), default=1.0, help="playback speed, 1 = real time (default: 1)"
+    )
+    anim.add_argument(
+        "--frames", type=_positive(int), help="frames spread uniformly over the cycle (default: real time)"
+    )
     anim.add_argument("--no-mp4", action="store_true", help="GIF only")
     anim.set_defaults(run=_animate)
 

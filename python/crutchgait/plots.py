@@ -1,11 +1,14 @@
-"""Figures of crutch-gait results (matplotlib, headless): GRF per foot and crutch in body weights, joint
-angles, joint torques (inverse dynamics vs actuators), MTG activations, residuals, convergence history, and
-overlays of several results. x axis: percent of the gait cycle. Every function returns the Figure;
-plot_all/compare write PNG and PDF files."""
+"""Figures of crutch-gait results (matplotlib, headless): GRF per foot and crutch and their total in body
+weights, joint angles, joint torques (N·m and N·m/kg; inverse dynamics under the actuators), MTG
+activations, residuals, convergence history, and overlays of several results. x axis: percent of the gait
+cycle. Every figure keys its lines in one legend below the panels: injured and healthy sides (with their
+anatomical side) in the colours and styles of `limbs`, and, for one result, bars at the foot of each panel
+that mark the stance of each foot and crutch (`stance`). Panels without data (all zero) are left out.
+Every function returns the Figure; plot_all/compare write PNG and PDF files, each under a temporary name
+renamed when complete."""
 
 from __future__ import annotations
 
-import re
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -14,61 +17,27 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from matplotlib.lines import Line2D  # noqa: E402
+
+from .atomic_files import written_atomically  # noqa: E402
+from .limbs import base_name, side_of  # noqa: E402
+from .panel_grid import PanelFigure, PanelGrid  # noqa: E402
+from .plot_lines import LineStyler, finish  # noqa: E402
 
 COMPONENTS = (("x", 0, "anterior-posterior"), ("y", 1, "vertical"), ("z", 2, "medio-lateral"))
-KINDS = ("foot", "crutch")
-SIDE_STYLE = {"right": "-", "left": "--"}
-SIDE_COLOUR = {"right": "tab:red", "left": "tab:blue"}
+KIND_TITLES = {"foot": "feet", "crutch": "crutches", "total": "all contacts"}
 CYCLE_LABEL = "gait cycle [%]"
 FORMATS = ("png", "pdf")
-
-
-def _side(name: str) -> str:
-    return "right" if name.endswith("_r") else "left" if name.endswith("_l") else ""
-
-
-def _base(name: str) -> str:
-    return re.sub(r"_[rl]$", "", name)
+#: Values at most this large (in the plotted unit) count as no data: such panels are left out.
+EMPTY = 1e-9
 
 
 def _title(name: str) -> str:
     return name.replace("_", " ")
 
 
-def _grid(n: int, columns: int = 4, size=(3.2, 2.4)):
-    rows = max(1, -(-n // columns))
-    cols = min(columns, max(n, 1))
-    fig, axes = plt.subplots(rows, cols, figsize=(size[0] * cols, size[1] * rows), squeeze=False)
-    flat = list(axes.ravel())
-    for ax in flat[n:]:
-        fig.delaxes(ax)
-    return fig, flat[:n]
-
-
-def _finish(fig, title: str):
-    fig.suptitle(title)
-    fig.tight_layout()
-    return fig
-
-
-def _role_of(result, side: str) -> str:
-    for c in result.contacts:
-        if c.get("kind") == "foot" and c.get("side") == side:
-            return c.get("role", "")
-    return ""
-
-
-def _side_label(result, side: str) -> str:
-    role = _role_of(result, side)
-    return f"{side} ({role})" if role else side
-
-
-def _groups(names: Sequence[str]) -> dict[str, list[str]]:
-    """Coordinates grouped by joint: hip_flexion -> [hip_flexion_r, hip_flexion_l]."""
-    groups: dict[str, list[str]] = {}
-    for n in names:
-        groups.setdefault(_base(n), []).append(n)
-    return groups
+def _has_data(*arrays) -> bool:
+    return any(np.nanmax(np.abs(a), initial=0.0) > EMPTY for a in arrays)
 
 
 def _rotations(result) -> list[str]:
@@ -77,153 +46,185 @@ def _rotations(result) -> list[str]:
     return [n for n, u in zip(names, kinds, strict=True) if u == "deg"] or list(result.coordinates)
 
 
+def _groups(names: Sequence[str]) -> dict[str, list[str]]:
+    """Names grouped by joint: hip_flexion -> [hip_flexion_r, hip_flexion_l]."""
+    groups: dict[str, list[str]] = {}
+    for n in names:
+        groups.setdefault(base_name(n), []).append(n)
+    return groups
+
+
+def _cycle_axes(ax, ylabel: str, title: str):
+    ax.set_title(title)
+    ax.set_ylabel(ylabel)
+    ax.set_xlabel(CYCLE_LABEL)
+    ax.set_xlim(0.0, 100.0)
+
+
 # --- single-result figures ---------------------------------------------------------------------------------
 
 
+def _grf_panels(results) -> list[tuple[str, int, str]]:
+    """(kind, component axis, words) of every GRF panel with data: feet, crutches and all contacts, per
+    component that any contact exerts."""
+    panels = []
+    for _, axis, words in COMPONENTS:
+        forces = [g["force"][:, axis] for r in results for g in r.grf.values()]
+        if not _has_data(*forces):
+            continue
+        for kind in ("foot", "crutch", "total"):
+            present = kind == "total" or any(
+                r.contact_info(n)["kind"] == kind for r in results for n in r.grf
+            )
+            if present:
+                panels.append((kind, axis, words))
+    return panels
+
+
+def _total_force_bw(result, axis: int) -> np.ndarray:
+    return sum(g["force"][:, axis] for g in result.grf.values()) / result.body_weight_n
+
+
 def grf_figure(result, results=None, labels=None):
-    """GRF per foot (left column) and per crutch (right column), three components (rows), in body weights."""
-    results = results or [result]
-    labels = labels or [None] * len(results)
-    fig, axes = plt.subplots(3, 2, figsize=(10, 8), sharex=True, squeeze=False)
-    for ri, (r, label) in enumerate(zip(results, labels, strict=True)):
-        x = r.gait_cycle_percent
-        for name, g in r.grf.items():
-            info = r.contact_info(name)
-            col = KINDS.index(info["kind"]) if info["kind"] in KINDS else 0
-            side = info.get("side", "")
-            text = r.contact_label(name) if label is None else f"{label}: {r.contact_label(name)}"
-            for row, (_, axis, _) in enumerate(COMPONENTS):
-                axes[row, col].plot(
-                    x,
-                    g["force"][:, axis] / r.body_weight_n,
-                    SIDE_STYLE.get(side, "-"),
-                    color=f"C{ri}" if len(results) > 1 else SIDE_COLOUR.get(side, "0.3"),
-                    label=text,
+    """GRF in body weights: feet, crutches and the total of all contacts (columns), per force component with
+    data (rows: anterior-posterior, vertical, medio-lateral; a 2D model has no medio-lateral row). The total
+    vertical panel marks the system weight (body and crutches), which its cycle mean equals."""
+    styler = LineStyler(results or [result], labels)
+    panels = _grf_panels(styler.results)
+    columns = len({kind for kind, _, _ in panels})
+    figure = PanelFigure(len(panels), columns, PanelGrid(panel=(3.6, 2.4)))
+    for ax, (kind, axis, words) in zip(figure.axes, panels, strict=True):
+        for ri, r in styler:
+            if kind == "total":
+                ax.plot(
+                    r.gait_cycle_percent,
+                    _total_force_bw(r, axis),
+                    color=styler.colour(ri, "centre"),
+                    lw=2,
+                    label=f"{labels[ri]}: all contacts" if labels else "all contacts",
                 )
-    for row, (axis, _, words) in enumerate(COMPONENTS):
-        for col, kind in enumerate(KINDS):
-            ax = axes[row, col]
-            ax.set_ylabel(f"F{axis} {words} [BW]")
-            ax.set_title(f"{kind} — {words}")
-            ax.axhline(0.0, color="0.7", lw=0.6)
-            if row == 2:
-                ax.set_xlabel(CYCLE_LABEL)
-            if row == 0 and ax.lines:
-                ax.legend(fontsize="small")
-    return _finish(fig, "Ground reaction forces (body weights)")
+                continue
+            for name, g in r.grf.items():
+                info = r.contact_info(name)
+                if info["kind"] != kind:
+                    continue
+                force = g["force"][:, axis] / r.body_weight_n
+                if kind == "crutch":
+                    styler.plot_crutch(ax, ri, info.get("side", ""), r.gait_cycle_percent, force)
+                else:
+                    styler.plot(ax, ri, info.get("side", ""), r.gait_cycle_percent, force, "foot")
+        if kind == "total" and axis == 1:
+            ax.axhline(
+                styler.results[0].system_weight_n / styler.results[0].body_weight_n,
+                color="0.4",
+                ls=":",
+                label="system weight (body and crutches)",
+            )
+        ax.axhline(0.0, color="0.75", lw=0.6)
+        _cycle_axes(ax, f"F{'xyz'[axis]} [BW]", f"{KIND_TITLES[kind]}: {words}")
+    return finish(figure, "Ground reaction forces (body weights)", styler)
 
 
 def joint_angles_figure(result, results=None, labels=None):
-    """Joint angles [deg], right and left on the same panel."""
-    results = results or [result]
+    """Joint angles [deg] of each joint, both sides on the same panel."""
+    styler = LineStyler(results or [result], labels)
     groups = _groups(_rotations(result))
-    fig, axes = _grid(len(groups))
-    for ax, (joint, names) in zip(axes, groups.items(), strict=True):
-        for ri, r in enumerate(results):
+    figure = PanelFigure(len(groups), 4)
+    for ax, (joint, names) in zip(figure.axes, groups.items(), strict=True):
+        for ri, r in styler:
             for n in names:
                 if n in r.coordinates:
-                    side = _side(n)
-                    ax.plot(
-                        r.gait_cycle_percent,
-                        np.degrees(r.coordinates[n]),
-                        SIDE_STYLE.get(side, "-"),
-                        color=f"C{ri}" if len(results) > 1 else SIDE_COLOUR.get(side, "0.2"),
-                        label=_legend(r, side, labels, ri),
-                    )
-        ax.set_title(_title(joint))
-        ax.set_ylabel("angle [deg]")
-        ax.set_xlabel(CYCLE_LABEL)
-    _legend_once(axes)
-    return _finish(fig, "Joint angles")
+                    styler.plot(ax, ri, side_of(n), r.gait_cycle_percent, np.degrees(r.coordinates[n]))
+        _cycle_axes(ax, "angle [deg]", _title(joint))
+    return finish(figure, "Joint angles", styler)
 
 
-def _legend(r, side, labels, ri):
-    side_text = _side_label(r, side) if side else "centre"
-    return side_text if not labels else f"{labels[ri]}: {side_text}"
-
-
-def _legend_once(axes):
-    for ax in axes:
-        if ax.lines:
-            ax.legend(fontsize="x-small")
-            return
-
-
-def _unit_of_torque(result, name: str) -> str:
+def _is_rotation(result, name: str) -> bool:
     cols = result.metadata.get("tables", {}).get("torques.sto", {})
     for c, u in zip(cols.get("columns", []), cols.get("units", []), strict=True):
         if c.startswith(name + "_"):
-            return u or "N m"
-    return "N m"
+            return u != "N"
+    return True
+
+
+def _per_kilogram_axis(ax, mass_kg: float):
+    """A right-hand axis in N·m/kg for a panel in N·m."""
+    right = ax.secondary_yaxis("right", functions=(lambda t: t / mass_kg, lambda t: t * mass_kg))
+    right.set_ylabel("[N·m/kg]")
 
 
 def joint_torques_figure(result, results=None, labels=None):
-    """Joint torques: inverse dynamics (solid) vs actuators (dotted), right/left colours."""
-    results = results or [result]
-    groups = _groups(list(result.torques_id) or list(result.torques_actuator))
-    fig, axes = _grid(len(groups))
-    for ax, (joint, names) in zip(axes, groups.items(), strict=True):
-        for ri, r in enumerate(results):
+    """Joint torques: the actuators' (incl. passive) as lines, inverse dynamics as a wide light line under
+    them (they agree wherever the dynamics hold); N·m on the left axis, N·m/kg of body mass on the right."""
+    styler = LineStyler(results or [result], labels)
+    torques = result.torques_actuator or result.torques_id
+    groups = {j: n for j, n in _groups(list(torques)).items() if _has_data(*(torques[x] for x in n))}
+    per_kilogram = len(styler.results) == 1
+    grid = PanelGrid(column_gap=1.45, right=0.75) if per_kilogram else PanelGrid()
+    figure = PanelFigure(len(groups), 4, grid)
+    for ax, (joint, names) in zip(figure.axes, groups.items(), strict=True):
+        for ri, r in styler:
             for n in names:
-                side = _side(n)
-                colour = f"C{ri}" if len(results) > 1 else SIDE_COLOUR.get(side, "0.2")
-                who = _legend(r, side, labels, ri)
                 if n in r.torques_id:
-                    ax.plot(r.gait_cycle_percent, r.torques_id[n], "-", color=colour, label=f"{who} ID")
-                if n in r.torques_actuator:
-                    ax.plot(
+                    styler.plot(
+                        ax,
+                        ri,
+                        side_of(n),
                         r.gait_cycle_percent,
-                        r.torques_actuator[n],
-                        ":",
-                        color=colour,
-                        lw=2,
-                        label=f"{who} actuator",
+                        r.torques_id[n],
+                        lw=4,
+                        alpha=0.25,
+                        label=None,
                     )
-        ax.set_title(_title(joint))
-        ax.set_ylabel(f"torque [{_unit_of_torque(result, names[0])}]")
-        ax.set_xlabel(CYCLE_LABEL)
-    _legend_once(axes)
-    return _finish(fig, "Joint torques: inverse dynamics vs actuators")
+                if n in r.torques_actuator:
+                    styler.plot(ax, ri, side_of(n), r.gait_cycle_percent, r.torques_actuator[n], lw=1.4)
+        rotation = _is_rotation(result, names[0])
+        _cycle_axes(ax, "torque [N·m]" if rotation else "force [N]", _title(joint))
+        if rotation and per_kilogram:
+            _per_kilogram_axis(ax, result.body_mass_kg)
+    legend = [
+        Line2D([], [], color="0.3", lw=1.4, label="actuators (incl. passive)"),
+        Line2D([], [], color="0.3", lw=4, alpha=0.25, label="inverse dynamics"),
+    ]
+    return finish(figure, "Joint torques: actuators and inverse dynamics", styler, legend)
 
 
 def activations_figure(result, results=None, labels=None):
-    """MTG activations per joint: flexor (solid), extensor (dashed), right/left colours; None without MTG."""
-    results = results or [result]
+    """MTG activations per joint: flexor (solid), extensor (dotted), in the colours of the sides; None
+    without MTG."""
+    styler = LineStyler(results or [result], labels)
     if not result.activations:
         return None
     groups: dict[str, list[str]] = {}
     for name in result.activations:
-        coordinate = name.split(":")[0]
-        groups.setdefault(_base(coordinate), []).append(name)
-    fig, axes = _grid(len(groups))
-    for ax, (joint, names) in zip(axes, groups.items(), strict=True):
-        for ri, r in enumerate(results):
+        groups.setdefault(base_name(name.split(":")[0]), []).append(name)
+    figure = PanelFigure(len(groups), 4)
+    for ax, (joint, names) in zip(figure.axes, groups.items(), strict=True):
+        for ri, r in styler:
             for n in names:
-                if n not in r.activations:
-                    continue
-                coordinate, _, direction = n.partition(":")
-                side = _side(coordinate)
-                colour = f"C{ri}" if len(results) > 1 else SIDE_COLOUR.get(side, "0.2")
-                style = "--" if direction.startswith("ext") else "-"
-                who = _legend(r, side, labels, ri)
-                ax.plot(
-                    r.gait_cycle_percent, r.activations[n], style, color=colour, label=f"{who} {direction}"
-                )
-        ax.set_title(_title(joint))
-        ax.set_ylabel("activation [-]")
+                if n in r.activations:
+                    coordinate, _, direction = n.partition(":")
+                    style = ":" if direction.startswith("ext") else "-"
+                    side = side_of(coordinate)
+                    ax.plot(
+                        r.gait_cycle_percent,
+                        r.activations[n],
+                        style,
+                        color=styler.colour(ri, side),
+                        label=styler.label(ri, f"{styler.side_words(ri, side)} {direction}"),
+                    )
+        _cycle_axes(ax, "activation [-]", _title(joint))
         ax.set_ylim(bottom=0.0)
-        ax.set_xlabel(CYCLE_LABEL)
-    _legend_once(axes)
-    return _finish(fig, "MTG activations (flexor solid, extensor dashed)")
+    return finish(figure, "MTG activations (flexor solid, extensor dotted)", styler)
 
 
 def residuals_figure(result, results=None, labels=None):
-    """Pelvis residual forces [N] and moments [N m]."""
-    results = results or [result]
-    names = list(result.residuals)
-    fig, axes = _grid(max(len(names), 1), columns=3)
-    for ax, name in zip(axes, names, strict=False):
-        for ri, r in enumerate(results):
+    """Pelvis residual forces [N] and moments [N·m], one panel per residual that is not zero throughout."""
+    styler = LineStyler(results or [result], labels)
+    names = [n for n in result.residuals if _has_data(*(r.residuals.get(n, 0) for r in styler.results))]
+    figure = PanelFigure(max(len(names), 1), 3)
+    for ax, name in zip(figure.axes, names, strict=False):
+        for ri, r in styler:
             if name in r.residuals:
                 ax.plot(
                     r.gait_cycle_percent,
@@ -231,45 +232,45 @@ def residuals_figure(result, results=None, labels=None):
                     color=f"C{ri}",
                     label=labels[ri] if labels else None,
                 )
-        ax.set_title(_title(name))
-        ax.set_ylabel(f"residual [{_unit_of_torque(result, name)}]")
-        ax.set_xlabel(CYCLE_LABEL)
-    if labels:
-        _legend_once(axes)
-    return _finish(fig, "Residual actuators")
+        unit = "N·m" if _is_rotation(result, name) else "N"
+        _cycle_axes(ax, f"residual [{unit}]", _title(name))
+    return finish(figure, "Residual actuators at the pelvis", styler)
 
 
 def convergence_figure(result, results=None, labels=None):
-    """Objective and infeasibilities per iteration (log scale); restoration iterations shaded."""
-    results = results or [result]
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4), squeeze=False)
-    ax_obj, ax_inf = axes[0]
-    for ri, r in enumerate(results):
+    """Objective per iteration (linear axis: it may be negative and need not fall), primal and dual
+    infeasibilities (log axis); restoration iterations shaded."""
+    styler = LineStyler(results or [result], labels)
+    figure = PanelFigure(2, 2, PanelGrid(panel=(4.6, 3.0), left=1.0, column_gap=1.0))
+    fig, (ax_obj, ax_inf) = figure.fig, figure.axes
+    for ri, r in styler:
         h = r.history
         if not h:
             continue
         it = h["iteration"]
         prefix = f"{labels[ri]}: " if labels else ""
-        objective = h["objective"]
-        ax_obj.plot(it, np.abs(objective), color=f"C{ri}", label=f"{prefix}|objective|")
+        ax_obj.plot(it, h["objective"], color=f"C{ri}", label=f"{prefix}objective")
         ax_inf.plot(it, h["inf_pr"], "-", color=f"C{ri}", label=f"{prefix}primal infeasibility")
-        ax_inf.plot(it, h["inf_du"], "--", color=f"C{ri}", label=f"{prefix}dual infeasibility")
-        restoration = it[h["restoration"] > 0]
-        for k, i in enumerate(restoration):
+        ax_inf.plot(it, h["inf_du"], ":", color=f"C{ri}", label=f"{prefix}dual infeasibility")
+        for k, i in enumerate(it[h["restoration"] > 0]):
             for ax in (ax_obj, ax_inf):
                 ax.axvspan(
                     i - 0.5, i + 0.5, color="orange", alpha=0.3, lw=0, label="restoration" if k == 0 else None
                 )
-    for ax, ylabel in ((ax_obj, "objective"), (ax_inf, "infeasibility")):
-        if ax.lines:
-            ax.set_yscale("log")
-            ax.legend(fontsize="small")
+    if ax_inf.lines:
+        ax_inf.set_yscale("log")
+    for ax, ylabel, title in (
+        (ax_obj, "objective", "objective (linear axis)"),
+        (ax_inf, "infeasibility", "primal and dual infeasibility (log axis)"),
+    ):
         ax.set_xlabel("iteration")
         ax.set_ylabel(ylabel)
-    ax_obj.set_title("objective")
-    ax_inf.set_title("primal and dual infeasibility")
-    status = ", ".join(f"{r.status} in {r.iterations} it." for r in results)
-    return _finish(fig, f"Convergence ({status})")
+        ax.set_title(title)
+        if ax.lines:
+            ax.legend(fontsize="small")
+    status = ", ".join(f"{r.status} in {r.iterations} it." for r in styler.results)
+    fig.suptitle(f"Convergence ({status})")
+    return fig
 
 
 FIGURES = {
@@ -282,16 +283,24 @@ FIGURES = {
 }
 
 
+def figure_stems(results) -> list[str]:
+    """The figures that apply to the results (activations only when every result has MTG activations)."""
+    return [s for s in FIGURES if s != "activations" or all(r.activations for r in results)]
+
+
 def save(fig, out_dir: str | Path, stem: str, formats: Sequence[str] = FORMATS) -> list[Path]:
-    """Write a figure as <stem>.png / .pdf into out_dir and close it."""
+    """Write a figure as <stem>.png / .pdf into out_dir (each complete or not at all) and close it."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     paths = []
-    for fmt in formats:
-        path = out / f"{stem}.{fmt}"
-        fig.savefig(path, dpi=120)
-        paths.append(path)
-    plt.close(fig)
+    try:
+        for fmt in formats:
+            path = out / f"{stem}.{fmt}"
+            with written_atomically(path) as partial:
+                fig.savefig(partial, dpi=110, format=fmt)
+            paths.append(path)
+    finally:
+        plt.close(fig)
     return paths
 
 
@@ -299,16 +308,15 @@ def plot_all(result, out_dir: str | Path | None = None, formats: Sequence[str] =
     """Every figure of one result into out_dir (default: <result folder>/plots); returns the files written."""
     out = Path(out_dir) if out_dir is not None else result.path / "plots"
     written = []
-    for stem, make in FIGURES.items():
-        fig = make(result)
-        if fig is not None:
-            written += save(fig, out, stem, formats)
+    for stem in figure_stems([result]):
+        written += save(FIGURES[stem](result), out, stem, formats)
     return written
 
 
 def compare(results, out_dir: str | Path, labels: Sequence[str] | None = None, formats=FORMATS) -> list[Path]:
     """Overlay several results (e.g. MTG vs torque-driven, two patients) on the same axes, one colour per
-    result; writes compare_<figure>.png/.pdf into out_dir and returns the files."""
+    result, the injured and healthy sides of every result in the same two styles (whichever anatomical side
+    is injured); writes compare_<figure>.png/.pdf into out_dir and returns the files."""
     results = list(results)
     if len(results) < 1:
         raise ValueError("compare: expected at least one result")
@@ -316,10 +324,8 @@ def compare(results, out_dir: str | Path, labels: Sequence[str] | None = None, f
     if len(labels) != len(results):
         raise ValueError(f"compare: {len(labels)} labels for {len(results)} results")
     written = []
-    for stem, make in FIGURES.items():
-        if stem == "activations" and not all(r.activations for r in results):
-            continue
-        fig = make(results[0], results=results, labels=labels)
-        if fig is not None:
-            written += save(fig, out_dir, f"compare_{stem}", formats)
+    for stem in figure_stems(results):
+        written += save(
+            FIGURES[stem](results[0], results=results, labels=labels), out_dir, f"compare_{stem}", formats
+        )
     return written

@@ -3,6 +3,7 @@ GRF per contact, and result.json as metadata."""
 
 from __future__ import annotations
 
+import functools
 import json
 from pathlib import Path
 
@@ -182,6 +183,11 @@ class Result:
     @property
     def system_weight_n(self) -> float:
         return float(self.metadata["system_weight_n"])
+
+    @functools.cached_property
+    def body_mass_kg(self) -> float:
+        """Body mass without the crutches [kg]: the body weight over the model's gravity."""
+        return self.body_weight_n / float(np.linalg.norm(self.model().gravity))
 
     @property
     def duration(self) -> float:

@@ -1,13 +1,15 @@
 """Solving a configuration: the C++ engine builds, solves and writes the result folder; then the plots and
-the animation are added (unless the configuration turns them off)."""
+the animation are added (unless the configuration turns them off; `postprocess`)."""
 
 from __future__ import annotations
 
 import threading
+from collections.abc import Callable
 from pathlib import Path
 
 from . import _core
 from .config import Config, load_config, parse_config
+from .postprocess import planned_outputs, postprocess
 from .results import Result, load_result
 
 # One solve at a time per process: the engine's derivative taping (CppAD) and the linear solver (MUMPS) keep
@@ -38,6 +40,7 @@ def solve(
     progress: bool = True,
     plots: bool | None = None,
     animation: bool | None = None,
+    on_solved: Callable[[Result], None] | None = None,
 ) -> Result:
     """Solve a configuration (a Config, a file path, or TOML text) and return its result.
 
@@ -45,6 +48,9 @@ def solve(
     is never replaced unless `overwrite` (a numbered sibling is made instead). A failed or interrupted
     solve still writes its result, with its status: check `result.success` and `result.status`. Solves
     from several threads of one process run one after the other; run processes for parallel solves.
+    `on_solved(result)` is called as soon as the solve's folder is read, before any post-processing (the
+    CLI prints its summary there). Ctrl-C during post-processing keeps the finished files, records the
+    others in result.json and raises `postprocess.PostprocessingInterrupted` (a KeyboardInterrupt).
     """
     cfg = _as_config(config)
     source = Path(cfg.source)
@@ -54,13 +60,13 @@ def solve(
             cfg.to_toml(), cfg.source, base_dir, "" if output is None else str(output), overwrite, progress
         )
     result = load_result(summary["folder"])
-    if cfg.output.plots if plots is None else plots:
-        from .plots import plot_all
-
-        plot_all(result, Path(summary["folder"]) / "plots")
-    if cfg.output.animation if animation is None else animation:
-        from .animation import animate, frame_strip
-
-        animate(result, summary["folder"], formats=("gif", "mp4"))
-        frame_strip(result)  # frames.png, for reports
+    if on_solved is not None:
+        on_solved(result)
+    outputs = planned_outputs(
+        result,
+        plots=cfg.output.plots if plots is None else plots,
+        animation=cfg.output.animation if animation is None else animation,
+    )
+    if outputs:
+        postprocess(result, outputs, show=print if progress else None)
     return result

@@ -1,12 +1,22 @@
 """Stick figures of a model drawn from its own topology: a line from each body's joint to its children's
-joints, and from each body to its named points (feet outlines, crutch tips)."""
+joints, and from each body to its named points (feet outlines, crutch tips); contact forces as arrows. The
+artists are made once and moved (`StickFigure.pose`), so an animation redraws nothing but the canvas."""
 
 from __future__ import annotations
 
 import numpy as np
+from matplotlib.patches import FancyArrowPatch
+
+from .limbs import FORCE_COLOUR, LimbKey
 
 # Views as (horizontal axis, vertical axis) indices of world coordinates (x forward, y up, z right).
 VIEWS = {"sagittal": (0, 1), "frontal": (2, 1), "transverse": (0, 2)}
+AXIS_LABELS = {0: "x forward [m]", 1: "y up [m]", 2: "z right [m]"}
+
+#: Arrow length per body weight of force [m].
+ARROW_M_PER_BW = 0.4
+#: Forces below this share of body weight draw no arrow.
+ARROW_MIN_BW = 0.01
 
 
 def segments(model, q):
@@ -23,33 +33,73 @@ def segments(model, q):
     return out
 
 
-def side_of(name: str) -> str:
-    if name.endswith("_r"):
-        return "right"
-    if name.endswith("_l"):
-        return "left"
-    return "centre"
+class StickFigure:
+    """The segments of a model (and optionally one force arrow per contact) on matplotlib axes in one view."""
+
+    def __init__(
+        self,
+        ax,
+        model,
+        view="sagittal",
+        key: LimbKey | None = None,
+        contacts=(),
+        linewidth=2.0,
+        animated=False,
+    ):
+        """`animated` artists are left out of the canvas's own draw: an animation draws them on a saved
+        background (blitting)."""
+        self.model, self.view = model, view
+        self.axes_indices = VIEWS[view]
+        key = key or LimbKey({})
+        bodies = [body for _, _, body in segments(model, model.default_configuration())]
+        self.lines = [
+            ax.plot(
+                [], [], color=key.body_colour(b), lw=linewidth, solid_capstyle="round", animated=animated
+            )[0]
+            for b in bodies
+        ]
+        self.arrows = {}
+        for name in contacts:
+            arrow = FancyArrowPatch(
+                (0, 0),
+                (0, 0),
+                arrowstyle="-|>",
+                mutation_scale=14,
+                color=FORCE_COLOUR,
+                lw=2.0,
+                zorder=3,
+                animated=animated,
+            )
+            ax.add_patch(arrow)
+            self.arrows[name] = arrow
+        ax.set_aspect("equal")
+        if view != "transverse":
+            ax.axhline(0.0, color="0.6", lw=0.8)
+        h, v = self.axes_indices
+        ax.set_xlabel(AXIS_LABELS[h])
+        ax.set_ylabel(AXIS_LABELS[v])
+
+    @property
+    def artists(self) -> list:
+        return [*self.lines, *self.arrows.values()]
+
+    def pose(self, q, forces_bw=None, points=None):
+        """Move the segments to configuration q; forces_bw/points: {contact: (3,)} in body weights / m."""
+        h, v = self.axes_indices
+        for line, (start, end, _) in zip(self.lines, segments(self.model, q), strict=True):
+            line.set_data([start[h], end[h]], [start[v], end[v]])
+        for name, arrow in self.arrows.items():
+            force, point = np.asarray(forces_bw[name]), np.asarray(points[name])
+            visible = np.linalg.norm(force) >= ARROW_MIN_BW
+            arrow.set_visible(bool(visible))
+            if visible:
+                tip = point + ARROW_M_PER_BW * force
+                arrow.set_positions((point[h], point[v]), (tip[h], tip[v]))
 
 
-SIDE_COLOURS = {"right": "tab:red", "left": "tab:blue", "centre": "0.2"}
-
-
-def draw(ax, model, q, view="sagittal", alpha=1.0, linewidth=2.0):
+def draw(ax, model, q, view="sagittal", key: LimbKey | None = None, linewidth=2.0):
     """Draw the stick figure of configuration q on matplotlib axes in the given view."""
-    h, v = VIEWS[view]
-    for start, end, body in segments(model, q):
-        colour = "tab:green" if "crutch" in body else SIDE_COLOURS[side_of(body)]
-        ax.plot(
-            [start[h], end[h]],
-            [start[v], end[v]],
-            color=colour,
-            lw=linewidth,
-            alpha=alpha,
-            solid_capstyle="round",
-        )
-    ax.set_aspect("equal")
-    ax.axhline(0.0, color="0.6", lw=0.8) if view != "transverse" else None
-    labels = {0: "x forward [m]", 1: "y up [m]", 2: "z right [m]"}
-    ax.set_xlabel(labels[h])
-    ax.set_ylabel(labels[v])
+    StickFigure(ax, model, view, key, linewidth=linewidth).pose(q)
+    ax.relim()
+    ax.autoscale_view()
     ax.set_title(view)
