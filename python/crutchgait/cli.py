@@ -115,7 +115,7 @@ def _print_summary(result):
             print(f"  {c['name']} = {c['value']:.3g} {c['unit']} > {c['limit']:.3g} ({c['meaning']})")
     for warning in m.get("warnings", []):
         print(f"warning: {warning}")
-    print(f"result: {result.path}")
+    print(f"result: {result.path}", flush=True)  # seen at once, also through a pipe, before the plots
 
 
 def _check(args) -> int:

@@ -102,14 +102,21 @@ def _remove_stale(folder: Path, outputs: list[Output]):
             (folder / file).unlink(missing_ok=True)
 
 
+def _write_record(record: Record, folder: Path, outputs: list[Output]):
+    """Which planned files are in the folder (complete: each appears only when written), into result.json."""
+    planned = [f for o in outputs for f in o.files]
+    record.written = [f for f in planned if (folder / f).is_file()]
+    record.not_written = [f for f in planned if f not in record.written]
+    update_json(folder / "result.json", "postprocessing", record.as_json())
+
+
 def postprocess(result, outputs: list[Output], *, show: Callable[[str], None] | None = print) -> Record:
     """Run the outputs in order and record the outcome in result.json. Ctrl-C prints one line on stderr and
     raises PostprocessingInterrupted; another error is recorded and raised."""
-    folder = result.path
-    _remove_stale(folder, outputs)
     record = Record()
     current = None
     try:
+        _remove_stale(result.path, outputs)
         for current in outputs:
             start = time.perf_counter()
             record.skipped.update(current.write())
@@ -119,16 +126,15 @@ def postprocess(result, outputs: list[Output], *, show: Callable[[str], None] | 
     except KeyboardInterrupt:
         record.interrupted = True
     except Exception as e:
-        record.error = f"{current.name}: {type(e).__name__}: {e}"
+        record.error = f"{current.name if current else 'removing earlier files'}: {type(e).__name__}: {e}"
         raise
     finally:
-        planned = [f for o in outputs for f in o.files]
-        record.written = [f for f in planned if (folder / f).is_file()]
-        record.not_written = [f for f in planned if f not in record.written]
-        update_json(folder / "result.json", "postprocessing", record.as_json())
+        _write_record(record, result.path, outputs)
     if record.interrupted:
+        unfinished = [o.name for o in outputs if o.name not in record.seconds]
+        step = f"the {unfinished[0]}" if unfinished else "post-processing"
         print(
-            f"interrupted during the {current.name}: kept {len(record.written)} finished files; not written "
+            f"interrupted during {step}: kept {len(record.written)} finished files; not written "
             f"(listed in result.json): {', '.join(record.not_written)}",
             file=sys.stderr,
         )

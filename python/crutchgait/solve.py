@@ -17,6 +17,10 @@ from .results import Result, load_result
 _SOLVE_LOCK = threading.Lock()
 
 
+def _print_at_once(line: str):
+    print(line, flush=True)
+
+
 def _as_config(config) -> Config:
     if isinstance(config, Config):
         return config
@@ -68,5 +72,5 @@ def solve(
         animation=cfg.output.animation if animation is None else animation,
     )
     if outputs:
-        postprocess(result, outputs, show=print if progress else None)
+        postprocess(result, outputs, show=_print_at_once if progress else None)
     return result
