@@ -141,9 +141,11 @@ def _load(folder: str):
 
 def _plot(args) -> int:
     from .plots import plot_all
+    from .report import write_report
 
     result = _load(args.result_dir)
     written = plot_all(result, args.output, formats=args.format)
+    written.append(write_report(result, Path(args.output or result.path / "plots") / "report.pdf"))
     print(f"wrote {len(written)} files into {written[0].parent if written else args.output}")
     return EXIT_OK
 
@@ -229,7 +231,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     diagnose.set_defaults(run=_diagnose)
 
-    plot = sub.add_parser("plot", help="all figures of a result folder (PNG and PDF)")
+    plot = sub.add_parser("plot", help="all figures of a result folder (PNG and PDF) and its one-page report")
     plot.add_argument("result_dir")
     plot.add_argument("-o", "--output", help="output folder (default: RESULT_DIR/plots)")
     plot.add_argument("--format", nargs="+", default=["png", "pdf"], choices=["png", "pdf", "svg"])

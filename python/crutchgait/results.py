@@ -51,7 +51,8 @@ class Result:
     N, moments in N m; `grf[contact]` holds 'force', 'point' (centre of pressure / tip) and 'torque' as
     (N, 3) world arrays (x forward, y up, z right); `body_loads[body]` the same per body the contact forces
     act on (a foot's calcn and toes separately), as external_loads.xml applies them; `torques_actuator`
-    includes the passive joint torques, which `torques_passive` gives alone."""
+    includes the passive joint torques, which `torques_passive` gives alone. `states` (at `state_time`) and
+    `controls` (at `control_time`, the collocation points) are the OCP's variables by name, in SI units."""
 
     def __init__(self, folder: str | Path):
         self.path = Path(folder)
@@ -81,6 +82,8 @@ class Result:
         self.torques_actuator = self._suffixed(torques, "_actuator")
         self.torques_passive = self._suffixed(torques, "_passive")
         self.residuals = self._suffixed(torques, "_residual")
+        self.state_time, self.states = self._table("states.sto", required=False)
+        self.control_time, self.controls = self._table("controls.sto", required=False)
         self.activations = self._table("activations.sto", required=False)[1]
         self.mtg_components = self._table("mtg_components.sto", required=False)[1]
         self.contacts: list[dict] = list(self.metadata.get("contacts", []))
@@ -196,9 +199,7 @@ class Result:
     @property
     def gait_cycle_percent(self) -> np.ndarray:
         """Time as percent of the cycle, 0 at the first sample and 100 at the last."""
-        if self.duration <= 0:
-            return np.zeros_like(self.time)
-        return 100.0 * (self.time - self.time[0]) / self.duration
+        return self.cycle_percent(self.time)
 
     @property
     def cop(self) -> dict[str, np.ndarray]:
@@ -241,6 +242,18 @@ class Result:
         from .config import load_config
 
         return load_config(self.path / "config.toml")
+
+    def unit(self, file: str, column: str) -> str:
+        """The unit of a table column as result.json lists it ('' when unknown or dimensionless)."""
+        table = self.metadata.get("tables", {}).get(file, {})
+        units = dict(zip(table.get("columns", []), table.get("units", []), strict=False))
+        return units.get(column, "")
+
+    def cycle_percent(self, time) -> np.ndarray:
+        """Times of the result as percent of its cycle."""
+        if self.duration <= 0:
+            return np.zeros_like(np.asarray(time, dtype=float))
+        return 100.0 * (np.asarray(time, dtype=float) - self.time[0]) / self.duration
 
     def configuration_matrix(self, coordinate_names) -> np.ndarray:
         """Coordinates as an (N, nq) array in the given order (e.g. model.coordinate_names)."""

@@ -40,10 +40,11 @@ def _interrupt(*args, **kwargs):
 def test_every_planned_file_is_written_and_recorded(result):
     record = postprocess.postprocess(result, postprocess.planned_outputs(result), show=None)
     planned = _planned(result)
-    assert "plots/grf.png" in planned and "animation.mp4" in planned and "frames.png" in planned
+    assert planned[0] == "plots/grf.png" and not any(f.endswith(".pdf") for f in planned[:-4])
+    assert planned[-4:] == ["report.pdf", "animation.gif", "animation.mp4", "frames.png"]
     assert _record(result) == record.as_json()
     assert record.written == planned and record.not_written == [] and not record.interrupted
-    assert set(record.seconds) == {"plots", "animation", "frame strip"}
+    assert set(record.seconds) == {"plots", "report", "animation", "frame strip"}
     assert _partial_files(result.path) == []
     assert crutchgait.load_result(result.path).status == result.status  # result.json still reads
 
@@ -61,8 +62,10 @@ def test_ctrl_c_during_the_animation_keeps_the_plots(result, monkeypatch, capsys
         postprocess.postprocess(result, postprocess.planned_outputs(result), show=None)
     record = _record(result)
     assert record["interrupted"]
-    assert record["not_written"] == stopped.value.not_written == ["animation.gif", "animation.mp4", "frames.png"]
-    assert record["written"] == [f for f in _planned(result) if f.startswith("plots/")]
+    assert (
+        record["not_written"] == stopped.value.not_written == ["animation.gif", "animation.mp4", "frames.png"]
+    )
+    assert record["written"] == [f for f in _planned(result) if f.startswith("plots/")] + ["report.pdf"]
     for name in record["written"]:
         if name.endswith(".png"):
             with Image.open(result.path / name) as image:
@@ -70,15 +73,15 @@ def test_ctrl_c_during_the_animation_keeps_the_plots(result, monkeypatch, capsys
     assert not (result.path / "animation.gif").exists() and not (result.path / "animation.mp4").exists()
     assert _partial_files(result.path) == []
     err = capsys.readouterr().err
-    assert err.count("\n") == 1 and err.startswith("interrupted during the animation: kept 10 finished files")
+    assert err.count("\n") == 1 and err.startswith("interrupted during the animation: kept 6 finished files")
 
 
 def test_ctrl_c_while_a_figure_is_saved_leaves_no_truncated_file(result, monkeypatch):
     save = Figure.savefig
 
     def save_half_then_interrupt(self, path, **options):
-        if options.get("format") == "pdf" and "joint_angles" in str(path):
-            path.write_bytes(b"%PDF-1.4 truncated")
+        if "joint_angles" in str(path):
+            path.write_bytes(b"\x89PNG truncated")
             raise KeyboardInterrupt
         return save(self, path, **options)
 
@@ -86,9 +89,9 @@ def test_ctrl_c_while_a_figure_is_saved_leaves_no_truncated_file(result, monkeyp
     with pytest.raises(KeyboardInterrupt):
         postprocess.postprocess(result, postprocess.planned_outputs(result), show=None)
     record = _record(result)
-    assert record["written"] == ["plots/grf.png", "plots/grf.pdf", "plots/joint_angles.png"]
-    assert record["not_written"][0] == "plots/joint_angles.pdf"
-    assert not (result.path / "plots" / "joint_angles.pdf").exists()
+    assert record["written"] == ["plots/grf.png"]
+    assert record["not_written"][0] == "plots/joint_angles.png"
+    assert not (result.path / "plots" / "joint_angles.png").exists()
     assert _partial_files(result.path) == []
 
 
@@ -123,7 +126,7 @@ def test_cli_summary_before_the_plots_and_ctrl_c_during_the_animation(tmp_path):
     lines = []
     for line in proc.stdout:
         lines.append(line)
-        if line.startswith("wrote the plots"):
+        if line.startswith("wrote the report"):
             proc.send_signal(signal.SIGINT)  # during the animation
             break
     stdout, stderr = proc.communicate(timeout=300)
