@@ -28,6 +28,8 @@ COMPONENTS = (("x", 0, "anterior-posterior"), ("y", 1, "vertical"), ("z", 2, "me
 KIND_TITLES = {"foot": "feet", "crutch": "crutches", "total": "all contacts"}
 CYCLE_LABEL = "gait cycle [%]"
 FORMATS = ("png", "pdf")
+#: Pixels per inch of the PNG figures.
+DPI = 100
 #: Values at most this large (in the plotted unit) count as no data: such panels are left out.
 EMPTY = 1e-9
 
@@ -140,11 +142,10 @@ def joint_angles_figure(result, results=None, labels=None):
 
 
 def _is_rotation(result, name: str) -> bool:
-    cols = result.metadata.get("tables", {}).get("torques.sto", {})
-    for c, u in zip(cols.get("columns", []), cols.get("units", []), strict=True):
-        if c.startswith(name + "_"):
-            return u != "N"
-    return True
+    """Whether a coordinate's torque column is a moment (N m), not a force (N: a translation's residual)."""
+    table = result.metadata.get("tables", {}).get("torques.sto", {})
+    column = next((c for c in table.get("columns", []) if c.startswith(name + "_")), "")
+    return result.unit("torques.sto", column) != "N"
 
 
 def _per_kilogram_axis(ax, mass_kg: float):
@@ -297,7 +298,7 @@ def save(fig, out_dir: str | Path, stem: str, formats: Sequence[str] = FORMATS) 
         for fmt in formats:
             path = out / f"{stem}.{fmt}"
             with written_atomically(path) as partial:
-                fig.savefig(partial, dpi=110, format=fmt)
+                fig.savefig(partial, dpi=DPI, format=fmt)
             paths.append(path)
     finally:
         plt.close(fig)

@@ -1,9 +1,9 @@
-"""Post-processing of a solved result folder: the plots (PNG), the one-page report (report.pdf), the
-animation and the frame strip, one after the other (figures as PDF are left to `crutchgait plot`: they
-would double the plotting time). Every file appears complete or not at all (`atomic_files`); files of
-these names left from an earlier run into the same folder are removed first, so what the folder holds is
-this run's. When the work stops (Ctrl-C or an error) what is finished stays, and result.json records under
-"postprocessing" which files were written and which were not."""
+"""Post-processing of a solved result folder: the plots (PNG), the animation and the frame strip, one after
+the other, in less time than the default case's solve. The figures as PDF and the one-page report are left
+to `crutchgait plot` (each would add about half the plotting time). Every file appears complete or not at
+all (`atomic_files`); files of these names left from an earlier run into the same folder are removed
+first, so what the folder holds is this run's. When the work stops (Ctrl-C or an error) what is finished
+stays, and result.json records under "postprocessing" which files were written and which were not."""
 
 from __future__ import annotations
 
@@ -68,16 +68,6 @@ def _plots(result) -> Output:
     return Output("plots", files, write)
 
 
-def _report(result) -> Output:
-    from .report import write_report
-
-    def write():
-        write_report(result, result.path / "report.pdf")
-        return {}
-
-    return Output("report", ["report.pdf"], write)
-
-
 def _animation(result) -> Output:
     from .animation import animate
 
@@ -99,9 +89,8 @@ def _frame_strip(result) -> Output:
 
 
 def planned_outputs(result, *, plots: bool = True, animation: bool = True) -> list[Output]:
-    """The post-processing steps of a result in their order: plots and report, then the animation and
-    frames.png."""
-    outputs = [_plots(result), _report(result)] if plots else []
+    """The post-processing steps of a result in their order: plots, then the animation and frames.png."""
+    outputs = [_plots(result)] if plots else []
     if animation:
         outputs += [_animation(result), _frame_strip(result)]
     return outputs

@@ -40,11 +40,11 @@ def _interrupt(*args, **kwargs):
 def test_every_planned_file_is_written_and_recorded(result):
     record = postprocess.postprocess(result, postprocess.planned_outputs(result), show=None)
     planned = _planned(result)
-    assert planned[0] == "plots/grf.png" and not any(f.endswith(".pdf") for f in planned[:-4])
-    assert planned[-4:] == ["report.pdf", "animation.gif", "animation.mp4", "frames.png"]
+    assert planned[0] == "plots/grf.png" and all(f.endswith(".png") for f in planned[:-3])
+    assert planned[-3:] == ["animation.gif", "animation.mp4", "frames.png"]
     assert _record(result) == record.as_json()
     assert record.written == planned and record.not_written == [] and not record.interrupted
-    assert set(record.seconds) == {"plots", "report", "animation", "frame strip"}
+    assert set(record.seconds) == {"plots", "animation", "frame strip"}
     assert _partial_files(result.path) == []
     assert crutchgait.load_result(result.path).status == result.status  # result.json still reads
 
@@ -65,7 +65,7 @@ def test_ctrl_c_during_the_animation_keeps_the_plots(result, monkeypatch, capsys
     assert (
         record["not_written"] == stopped.value.not_written == ["animation.gif", "animation.mp4", "frames.png"]
     )
-    assert record["written"] == [f for f in _planned(result) if f.startswith("plots/")] + ["report.pdf"]
+    assert record["written"] == [f for f in _planned(result) if f.startswith("plots/")]
     for name in record["written"]:
         if name.endswith(".png"):
             with Image.open(result.path / name) as image:
@@ -73,7 +73,7 @@ def test_ctrl_c_during_the_animation_keeps_the_plots(result, monkeypatch, capsys
     assert not (result.path / "animation.gif").exists() and not (result.path / "animation.mp4").exists()
     assert _partial_files(result.path) == []
     err = capsys.readouterr().err
-    assert err.count("\n") == 1 and err.startswith("interrupted during the animation: kept 6 finished files")
+    assert err.count("\n") == 1 and err.startswith("interrupted during the animation: kept 5 finished files")
 
 
 def test_ctrl_c_while_a_figure_is_saved_leaves_no_truncated_file(result, monkeypatch):
@@ -126,7 +126,7 @@ def test_cli_summary_before_the_plots_and_ctrl_c_during_the_animation(tmp_path):
     lines = []
     for line in proc.stdout:
         lines.append(line)
-        if line.startswith("wrote the report"):
+        if line.startswith("wrote the plots"):
             proc.send_signal(signal.SIGINT)  # during the animation
             break
     stdout, stderr = proc.communicate(timeout=300)
