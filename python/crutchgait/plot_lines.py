@@ -11,6 +11,7 @@ from .limbs import ROLE_COLOURS, SIDE_STYLES, LimbKey
 from .panel_grid import PanelFigure
 from .stance import contact_stances
 
+ROLE_ORDER = {"injured": 0, "healthy": 1}
 #: Height of one stance bar, as a share of the panel height.
 STANCE_BAR = 0.035
 
@@ -38,7 +39,11 @@ class LineStyler:
 
     def plot(self, ax, ri: int, side: str, x, y, noun: str = "side", **extra):
         """A line of one side of result ri."""
-        options = {"color": self.colour(ri, side), "label": self.label(ri, self.side_words(ri, side, noun))}
+        options = {
+            "color": self.colour(ri, side),
+            "label": self.label(ri, self.side_words(ri, side, noun)),
+            "gid": self.keys[ri].role(side),  # the legend orders by it
+        }
         ax.plot(x, y, self.keys[ri].style(side), **(options | extra))
 
     def plot_crutch(self, ax, ri: int, side: str, x, y):
@@ -88,15 +93,15 @@ def shade_stance(ax, result, stances=None):
 
 
 def legend_handles(axes, extra=()) -> list:
-    """Every labelled line of the panels once (injured before healthy before the rest), then `extra`, then
-    the stance bars."""
+    """Every labelled line of the panels once (the injured sides before the healthy ones before the rest),
+    then `extra`, then the stance bars."""
     lines, bars, seen = [], [], set()
     for ax in axes:
         for handle, label in zip(*ax.get_legend_handles_labels(), strict=True):
             if label not in seen:
                 seen.add(label)
                 (lines if isinstance(handle, Line2D) else bars).append(handle)
-    lines.sort(key=lambda h: 0 if "injured" in h.get_label() else 1 if "healthy" in h.get_label() else 2)
+    lines.sort(key=lambda h: ROLE_ORDER.get(h.get_gid(), len(ROLE_ORDER)))
     return [*lines, *extra, *bars]
 
 

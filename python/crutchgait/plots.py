@@ -213,6 +213,7 @@ def activations_figure(result, results=None, labels=None):
                         style,
                         color=styler.colour(ri, side),
                         label=styler.label(ri, f"{styler.side_words(ri, side)} {direction}"),
+                        gid=styler.keys[ri].role(side),
                     )
         _cycle_axes(ax, "activation [-]", _title(joint))
         ax.set_ylim(bottom=0.0)

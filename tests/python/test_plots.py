@@ -196,7 +196,12 @@ def test_compare_groups_sides_by_injured_and_healthy(results, injured_left, tmp_
     assert injured_l.get_ydata() == pytest.approx(np.degrees(injured_left.coordinates["hip_flexion_l"]))
     assert injured_r.get_color() != injured_l.get_color()  # one colour per result
     legend = _legend(fig)
-    assert legend[:2] == ["R: injured side (right)", "L: injured side (left)"]
+    assert legend[:4] == [
+        "R: injured side (right)",
+        "L: injured side (left)",
+        "R: healthy side (left)",
+        "L: healthy side (right)",
+    ]
     plt.close(fig)
     with pytest.raises(ValueError, match="labels"):
         plots.compare([right, injured_left], tmp_path, labels=["one"])
