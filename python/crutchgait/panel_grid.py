@@ -23,7 +23,7 @@ class PanelGrid:
     right: float = 0.2
     top: float = 0.6
     bottom: float = 0.55
-    column_gap: float = 0.75
+    column_gap: float = 0.9
     row_gap: float = 0.8
 
 
