@@ -242,14 +242,14 @@ def animate(
 def frame_strip(
     result, out_path: str | Path | None = None, *, frames: int = 6, view: str = "sagittal"
 ) -> Path:
-    """A row of `frames` stick figures at uniform times from the start to the end of the cycle (one panel
-    each, with the contact forces and the colour key of the animation), as a PNG."""
+    """A row of `frames` stick figures at uniform times over the cycle, from its start (one panel each, with
+    the contact forces and the colour key of the animation), as a PNG."""
     from .atomic_files import written_atomically
 
     path = Path(out_path) if out_path is not None else result.path / "frames.png"
     path.parent.mkdir(parents=True, exist_ok=True)
     model = result.model()
-    times = np.linspace(result.time[0], result.time[-1], max(1, frames))
+    times = frame_times(result, frames=max(1, frames))
     motion = resample(result, model, times)
     limits = _limits(model, motion.q)
     key = LimbKey.of(result)

@@ -3,8 +3,10 @@
 import subprocess
 import sys
 
+import crutchgait
 import crutchgait_test_support as fixtures
 import pytest
+from PIL import Image
 
 
 def run(*args, cwd=None):
@@ -51,9 +53,16 @@ def test_plot_animate_compare(result_dir, tmp_path):
     p = run("plot", result_dir, "-o", tmp_path / "plots", "--format", "png")
     assert p.returncode == 0, p.stderr
     assert (tmp_path / "plots" / "grf.png").stat().st_size > 0
+    assert (tmp_path / "plots" / "report.pdf").read_bytes().startswith(b"%PDF")
     p = run("animate", result_dir, "-o", tmp_path / "anim", "--frames", "4", "--no-mp4")
     assert p.returncode == 0, p.stderr
     assert (tmp_path / "anim" / "animation.gif").is_file() and (tmp_path / "anim" / "frames.png").is_file()
+    p = run("animate", result_dir, "-o", tmp_path / "slow", "--speed", "0.5", "--fps", "10", "--no-mp4")
+    assert p.returncode == 0, p.stderr
+    with Image.open(tmp_path / "slow" / "animation.gif") as gif:
+        assert gif.n_frames == round(crutchgait.load_result(result_dir).duration * 10 / 0.5)
+    p = run("animate", result_dir, "--fps", "0")
+    assert p.returncode == 2 and "--fps: 0: expected a positive number" in p.stderr
     p = run("compare", result_dir, result_dir, "-o", tmp_path / "cmp", "--labels", "a", "b")
     assert p.returncode == 0, p.stderr
     assert (tmp_path / "cmp" / "compare_grf.pdf").is_file()
