@@ -5,7 +5,8 @@ plots or animation, or loads a result folder with --result, then runs the post-p
 `crutchgait solve` does (`postprocess.planned_outputs` + `postprocess.postprocess`: plots, animation,
 frame strip) --repeat times on copies of the folder, and prints per step the wall time and the CPU time of
 this process and its children (ffmpeg), the first run including the imports of matplotlib and Pillow as a
-fresh `crutchgait solve` pays them. The last line compares post-processing with the solve.
+fresh `crutchgait solve` pays them. Each run's total compares post-processing with the solve, in wall
+time and (for a fresh solve) in CPU time, which depends less on what else the machine runs.
 
 Run:   python benchmarks/bench_postprocess.py [--config FILE | --result DIR] [--repeat 2] [--keep DIR]
 """
@@ -29,16 +30,17 @@ def cpu_seconds() -> float:
     return own.ru_utime + own.ru_stime + children.ru_utime + children.ru_stime
 
 
-def solved_folder(args, work: Path) -> tuple[Path, float]:
-    """(result folder, solve wall time [s]) of --result or of a fresh solve of --config."""
+def solved_folder(args, work: Path) -> tuple[Path, float, float | None]:
+    """(result folder, solve wall time, solve CPU time [s]) of a fresh solve of --config, or of --result
+    (its recorded solve time; CPU time unknown)."""
     import crutchgait
 
     if args.result:
         result = crutchgait.load_result(args.result)
-        return result.path, float(result.metadata["solve_time_s"])
-    start = time.perf_counter()
+        return result.path, float(result.metadata["solve_time_s"]), None
+    wall, cpu = time.perf_counter(), cpu_seconds()
     result = crutchgait.solve(args.config, work / "solved", plots=False, animation=False, progress=False)
-    return result.path, time.perf_counter() - start
+    return result.path, time.perf_counter() - wall, cpu_seconds() - cpu
 
 
 def timed(output, times: dict):
@@ -75,8 +77,9 @@ def main():
     work = Path(args.keep) if args.keep else Path(tempfile.mkdtemp(prefix="bench_postprocess_"))
     work.mkdir(parents=True, exist_ok=True)
     try:
-        folder, solve_s = solved_folder(args, work)
-        print(f"solve: {solve_s:.1f} s wall ({folder})")
+        folder, solve_s, solve_cpu = solved_folder(args, work)
+        cpu_words = f", {solve_cpu:.1f} s CPU" if solve_cpu is not None else ""
+        print(f"solve: {solve_s:.1f} s wall{cpu_words} ({folder})")
         print(f"{'run':>4} {'step':<12} {'wall s':>7} {'cpu s':>7}")
         for run in range(1, args.repeat + 1):
             copy = work / f"postprocessed-{run}"
@@ -87,10 +90,10 @@ def main():
                 print(f"{run:>4} {name:<12} {wall:>7.2f} {cpu:>7.2f}")
             total_wall = sum(w for w, _ in times.values())
             total_cpu = sum(c for _, c in times.values())
-            print(
-                f"{run:>4} {'total':<12} {total_wall:>7.2f} {total_cpu:>7.2f}   "
-                f"= {total_wall / solve_s:.2f} x the solve's wall time"
-            )
+            ratios = f"{total_wall / solve_s:.2f} x the solve's wall time"
+            if solve_cpu:
+                ratios += f", {total_cpu / solve_cpu:.2f} x its CPU time"
+            print(f"{run:>4} {'total':<12} {total_wall:>7.2f} {total_cpu:>7.2f}   = {ratios}")
     finally:
         if not args.keep:
             shutil.rmtree(work, ignore_errors=True)
