@@ -38,8 +38,3 @@ def contact_stances(result, threshold: float = STANCE_THRESHOLD_BW) -> dict[str,
         name: stance_intervals(result.gait_cycle_percent, g["force"][:, 1] / result.body_weight_n, threshold)
         for name, g in result.grf.items()
     }
-
-
-def stance_share(intervals: list[tuple[float, float]]) -> float:
-    """The share of the cycle in stance [%]."""
-    return float(sum(end - start for start, end in intervals))
