@@ -266,8 +266,8 @@ def frame_strip(
         if i > 0:
             ax.set_ylabel("")
             ax.tick_params(labelleft=False)
-    panels.fig.suptitle(f"{view} view over the gait cycle")
     panels.legend(colour_key(key), columns=5)
+    panels.title(f"{view} view over the gait cycle")
     try:
         with written_atomically(path) as partial:
             panels.fig.savefig(partial, dpi=110, format="png")

@@ -57,6 +57,11 @@ class PanelFigure:
             hspace=g.row_gap / g.panel[1],
         )
 
+    def title(self, text: str):
+        """The figure's title in the top margin, clear of the first row's panel titles."""
+        height = self.fig.get_size_inches()[1]
+        self.fig.suptitle(text, y=1 - 0.08 / height, va="top")
+
     def legend(self, handles, columns: int = 4):
         """One legend for the whole figure in a band below the panels."""
         columns = max(1, min(columns, len(handles)))

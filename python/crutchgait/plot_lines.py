@@ -114,5 +114,5 @@ def finish(panels: PanelFigure, title: str, styler: LineStyler, extra=()):
     handles = legend_handles(panels.axes, extra)
     if handles:
         panels.legend(handles)
-    panels.fig.suptitle(title)
+    panels.title(title)
     return panels.fig

@@ -271,7 +271,7 @@ def convergence_figure(result, results=None, labels=None):
         if ax.lines:
             ax.legend(fontsize="small")
     status = ", ".join(f"{r.status} in {r.iterations} it." for r in styler.results)
-    fig.suptitle(f"Convergence ({status})")
+    figure.title(f"Convergence ({status})")
     return fig
 
 
