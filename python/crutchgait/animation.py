@@ -72,11 +72,10 @@ def resample(result, model, times) -> Motion:
     """The result's pose and contact forces at `times`, from the collocation polynomials."""
     at = interpolator(result)
     times = np.asarray(times, dtype=float)
-    percent = 100.0 * (times - result.time[0]) / result.duration if result.duration > 0 else 0.0 * times
     weight = result.body_weight_n
     return Motion(
         time=times,
-        percent=percent,
+        percent=result.cycle_percent(times),
         q=at(result.configuration_matrix(model.coordinate_names), times),
         forces_bw={n: at(g["force"], times) / weight for n, g in result.grf.items()},
         points={n: at(g["point"], times) for n, g in result.grf.items()},
@@ -117,7 +116,7 @@ def colour_key(key: LimbKey) -> list:
         Line2D([], [], color=key.colour(s), lw=2.5, label=key.words(s, "side")) for s in key.sides_by_role()
     ]
     handles.append(Line2D([], [], color=ROLE_COLOURS["crutch"], lw=2.5, label="crutches"))
-    handles.append(Line2D([], [], color=ROLE_COLOURS["centre"], lw=2.5, label="pelvis, trunk"))
+    handles.append(Line2D([], [], color=ROLE_COLOURS["centre"], lw=2.5, label="pelvis and trunk"))
     handles.append(
         Line2D(
             [],
