@@ -15,6 +15,8 @@ AXIS_LABELS = {0: "x forward [m]", 1: "y up [m]", 2: "z right [m]"}
 
 #: Arrow length per body weight of force [m].
 ARROW_M_PER_BW = 0.4
+#: Size of an arrow head [points] for forces of half a body weight and more.
+ARROW_HEAD = 14.0
 #: Forces below this share of body weight draw no arrow.
 ARROW_MIN_BW = 0.01
 
@@ -64,7 +66,9 @@ class StickFigure:
                 (0, 0),
                 (0, 0),
                 arrowstyle="-|>",
-                mutation_scale=14,
+                mutation_scale=ARROW_HEAD,
+                shrinkA=0,
+                shrinkB=0,  # from the contact point to the tip exactly
                 color=FORCE_COLOUR,
                 lw=2.0,
                 zorder=3,
@@ -90,11 +94,13 @@ class StickFigure:
             line.set_data([start[h], end[h]], [start[v], end[v]])
         for name, arrow in self.arrows.items():
             force, point = np.asarray(forces_bw[name]), np.asarray(points[name])
-            visible = np.linalg.norm(force) >= ARROW_MIN_BW
-            arrow.set_visible(bool(visible))
-            if visible:
+            size = np.linalg.norm(force)
+            arrow.set_visible(bool(size >= ARROW_MIN_BW))
+            if size >= ARROW_MIN_BW:
                 tip = point + ARROW_M_PER_BW * force
                 arrow.set_positions((point[h], point[v]), (tip[h], tip[v]))
+                # A short arrow gets a smaller head, so that the head never hides how long it is.
+                arrow.set_mutation_scale(float(np.clip(ARROW_HEAD * size / 0.5, 4.0, ARROW_HEAD)))
 
 
 def draw(ax, model, q, view="sagittal", key: LimbKey | None = None, linewidth=2.0):
