@@ -111,7 +111,7 @@ def test_2d_has_one_view_3d_two_and_a_colour_key(result, tmp_path):
 
 def test_force_arrows_scale_with_body_weight(result):
     import matplotlib.pyplot as plt
-    from crutchgait.stick_figure import ARROW_M_PER_BW, StickFigure
+    from crutchgait.stick_figure import ARROW_HEAD, ARROW_M_PER_BW, StickFigure
 
     fig, ax = plt.subplots()
     model = result.model()
@@ -127,6 +127,13 @@ def test_force_arrows_scale_with_body_weight(result):
         (0.3 + 0.1 * ARROW_M_PER_BW, ARROW_M_PER_BW)
     )
     assert not figure.arrows["crutch_r"].get_visible()  # a force of 0.1 % body weight draws no arrow
+    assert figure.arrows["foot_l"].get_mutation_scale() == ARROW_HEAD
+    figure.pose(
+        model.default_configuration(),
+        {"foot_l": [0, 0.3, 0], "crutch_r": [0, 0, 0]},
+        {"foot_l": point, "crutch_r": point},
+    )
+    assert figure.arrows["foot_l"].get_mutation_scale() == pytest.approx(ARROW_HEAD * 0.3 / 0.5)
     plt.close(fig)
 
 
