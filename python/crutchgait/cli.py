@@ -3,8 +3,10 @@
 Exit codes: 0 success (`diagnose`: it ran, whatever it found), 2 user error (bad configuration, arguments
 or missing files: a message, no traceback), 3 no success (`solve`): the solver did not converge, or it
 converged to a result that fails a physics check (the result folder is written either way, with its
-status); and 3 when SIGINT or SIGTERM interrupted the command (`solve` still writes its result folder,
-status "interrupted"; a second signal ends the program at once)."""
+status), also when SIGINT or SIGTERM stopped the solve (the folder is written from the current iterate,
+status "interrupted"); 130 (`solve`) Ctrl-C or SIGTERM during the plots or the animation (the summary is
+printed before them; the finished files stay and result.json lists the others). A second signal ends the
+program at once."""
 
 from __future__ import annotations
 
@@ -18,6 +20,7 @@ from ._core import UserError  # a mistake of the user: reported as one line, exi
 EXIT_OK = 0
 EXIT_USER_ERROR = 2
 EXIT_SOLVER_FAILURE = 3
+EXIT_INTERRUPTED = 130  # Ctrl-C during post-processing (128 + SIGINT, as shells report it)
 
 
 def models_dir() -> Path | None:
@@ -52,7 +55,23 @@ def _info(_args) -> int:
         print("MTG sets: " + ", ".join(s for s in sets if not s.startswith("passive_")))
         print("passive-torque sets: " + ", ".join(s for s in sets if s.startswith("passive_")))
     print(f"result format version: {_core.RESULT_FORMAT_VERSION}")
+    if _args.config:
+        _print_weakness_names(Path(_args.config))
     return EXIT_OK
+
+
+def _print_weakness_names(config: Path) -> None:
+    """The names [actuation.weakness] accepts for the configuration's model: muscle group and generator."""
+    from . import _core
+    from .config import load_config
+
+    summary = load_config(config).summary()  # a bad configuration is a user error before the model is built
+    text = config.read_text()
+    names = _core.weakness_names(text, str(config), str(config.parent))
+    print(f"\nmuscle groups of {summary.split(',')[0]} ([actuation.weakness] takes either name):")
+    width = max(len(group) for group, _ in names)
+    for group, generator in names:
+        print(f'  {group:{width}s}  "{generator}"')
 
 
 def _demo(args) -> int:
@@ -68,17 +87,21 @@ def _num(value, spec: str) -> str:
 
 
 def _solve(args) -> int:
+    from .postprocess import PostprocessingInterrupted
     from .solve import solve
 
-    result = solve(
-        args.config,
-        args.output,
-        overwrite=args.overwrite,
-        plots=False if args.no_plots else None,
-        animation=False if args.no_animation else None,
-        stop_file=args.stop_file,
-    )
-    _print_summary(result)
+    try:
+        result = solve(
+            args.config,
+            args.output,
+            overwrite=args.overwrite,
+            plots=False if args.no_plots else None,
+            animation=False if args.no_animation else None,
+            on_solved=_print_summary,
+            stop_file=args.stop_file,
+        )
+    except PostprocessingInterrupted:
+        return EXIT_INTERRUPTED  # the summary and the interruption's line are printed
     return EXIT_OK if result.success else EXIT_SOLVER_FAILURE
 
 
@@ -120,7 +143,7 @@ def _print_summary(result) -> None:
         print(f"warning: {warning}")
     if m.get("not_written"):
         print("not written: " + ", ".join(m["not_written"]))
-    print(f"result: {result.path}")
+    print(f"result: {result.path}", flush=True)  # seen at once, also through a pipe, before the plots
 
 
 def _check(args) -> int:
@@ -146,9 +169,11 @@ def _load(folder: str):
 
 def _plot(args) -> int:
     from .plots import plot_all
+    from .report import write_report
 
     result = _load(args.result_dir)
     written = plot_all(result, args.output, formats=args.format)
+    written.append(write_report(result, Path(args.output or result.path / "plots") / "report.pdf"))
     print(f"wrote {len(written)} files into {written[0].parent if written else args.output}")
     return EXIT_OK
 
@@ -158,7 +183,7 @@ def _animate(args) -> int:
 
     result = _load(args.result_dir)
     formats = ["gif"] if args.no_mp4 else ["gif", "mp4"]
-    files = animate(result, args.output, fps=args.fps, frames=args.frames, formats=formats)
+    files = animate(result, args.output, fps=args.fps, speed=args.speed, frames=args.frames, formats=formats)
     strip = frame_strip(result, Path(args.output) / "frames.png" if args.output else None)
     for path in [*files["written"], strip]:
         print(f"wrote {path}")
@@ -178,15 +203,20 @@ def _compare(args) -> int:
     return EXIT_OK
 
 
-def _positive_int(text: str) -> int:
-    """An argument that must be a whole number of at least 1."""
-    try:
-        value = int(text)
-    except ValueError:
-        value = 0
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"value '{text}': expected a whole number >= 1")
-    return value
+def _positive(convert):
+    """An argparse type: the text as `convert` (int or float), which must be positive."""
+    noun = "an integer" if convert is int else "a number"
+
+    def parse(text: str):
+        try:
+            value = convert(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"'{text}' is not {noun}") from None
+        if not value > 0:
+            raise argparse.ArgumentTypeError(f"{text}: expected a positive {noun.split()[1]}")
+        return value
+
+    return parse
 
 
 def _folder(text: str) -> str:
@@ -210,7 +240,10 @@ def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="crutchgait", description="Predictive simulation of crutch gait.")
     sub = parser.add_subparsers(dest="command", required=True)
 
-    info = sub.add_parser("info", help="versions, linear solvers, subjects and MTG sets")
+    info = sub.add_parser(
+        "info", help="versions, linear solvers, subjects and MTG sets; with CONFIG its model's muscle groups"
+    )
+    info.add_argument("config", nargs="?", help="a configuration: list its muscle groups and generators")
     info.set_defaults(run=_info)
 
     demo = sub.add_parser("demo", help="the model demo: build, check, export and draw the default subject")
@@ -256,7 +289,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     diagnose.set_defaults(run=_diagnose)
 
-    plot = sub.add_parser("plot", help="all figures of a result folder (PNG and PDF)")
+    plot = sub.add_parser("plot", help="all figures of a result folder (PNG and PDF) and its one-page report")
     plot.add_argument("result_dir")
     plot.add_argument("-o", "--output", type=_folder, help="output folder (default: RESULT_DIR/plots)")
     plot.add_argument("--format", nargs="+", default=["png", "pdf"], choices=["png", "pdf", "svg"])
@@ -265,8 +298,13 @@ def build_parser() -> argparse.ArgumentParser:
     anim = sub.add_parser("animate", help="stick-figure animation (GIF and MP4) and a frame strip")
     anim.add_argument("result_dir")
     anim.add_argument("-o", "--output", type=_folder, help="output folder (default: RESULT_DIR)")
-    anim.add_argument("--fps", type=_positive_int, default=20)
-    anim.add_argument("--frames", type=_positive_int, help="number of frames (default: every sample)")
+    anim.add_argument("--fps", type=_positive(float), default=20, help="frames per second (default: 20)")
+    anim.add_argument(
+        "--speed", type=_positive(float), default=1.0, help="playback speed, 1 = real time (default: 1)"
+    )
+    anim.add_argument(
+        "--frames", type=_positive(int), help="frames spread uniformly over the cycle (default: real time)"
+    )
     anim.add_argument("--no-mp4", action="store_true", help="GIF only")
     anim.set_defaults(run=_animate)
 

@@ -1,19 +1,25 @@
 """Solving a configuration: the C++ engine builds, solves and writes the result folder; then the plots and
-the animation are added (unless the configuration turns them off)."""
+the animation are added (unless the configuration turns them off; `postprocess`)."""
 
 from __future__ import annotations
 
 import threading
+from collections.abc import Callable
+from functools import partial
 from pathlib import Path
 
 from . import _core
 from .config import Config, load_config, parse_config
-from .interruption import record_interruption, run_steps
+from .postprocess import planned_outputs, postprocess, record_not_run
 from .results import Result, load_result
 
 # One solve at a time per process: the engine's derivative taping (CppAD) and the linear solver (MUMPS) keep
 # process-wide state, and two solves from two threads crashed the interpreter. Parallel runs use processes.
 _SOLVE_LOCK = threading.Lock()
+
+
+def _print_at_once(line: str):
+    print(line, flush=True)
 
 
 def _is_toml_text(text: str) -> bool:
@@ -56,6 +62,7 @@ def solve(
     progress: bool = True,
     plots: bool | None = None,
     animation: bool | None = None,
+    on_solved: Callable[[Result], None] | None = None,
     stop_file: str | Path | None = None,
 ) -> Result:
     """Solve a configuration (a Config, a file path, or TOML text) and return its result.
@@ -64,10 +71,13 @@ def solve(
     an existing, non-empty one is never replaced unless `overwrite` (which empties it first; otherwise a
     numbered sibling is made). A failed or interrupted solve still writes its result, with its status:
     check `result.success` and `result.status`. SIGINT, SIGTERM or `stop_file` appearing (default: the
-    configuration's solver.stop_file) interrupt it: the folder is written from the current iterate, without
-    plots or animation, and result.json lists them under "not_written"; so does a Ctrl-C during the plots or
-    the animation, whose half-written files are removed. Solves from several threads of one process run one
-    after the other; run processes for parallel solves.
+    configuration's solver.stop_file) while the engine works stop it: the folder is written from the
+    current iterate with status "interrupted", and no post-processing follows (result.json lists its files
+    as not written). Solves from several threads of one process run one after the other; run processes for
+    parallel solves. `on_solved(result)` is called as soon as the solve's folder is read, before any
+    post-processing (the CLI prints its summary there). Ctrl-C during post-processing keeps the finished
+    files, records the others in result.json and raises `postprocess.PostprocessingInterrupted` (a
+    KeyboardInterrupt).
     """
     if output is not None and not str(output):
         raise _core.UserError("output: value '': expected a folder name")
@@ -82,28 +92,16 @@ def solve(
             progress,
             "" if stop_file is None else str(stop_file),
         )
-    folder = Path(summary["folder"])
-    steps = []
-    if cfg.output.plots if plots is None else plots:
-        steps.append(("plots", lambda: _plots(folder)))
-    if cfg.output.animation if animation is None else animation:
-        steps.append(("animation", lambda: _animation(folder)))
-    if summary["interrupted"]:
-        record_interruption(folder, [name for name, _ in steps])
-    else:
-        run_steps(folder, steps)
-    return load_result(folder)
-
-
-def _plots(folder: Path) -> None:
-    from .plots import plot_all
-
-    plot_all(load_result(folder), folder / "plots")
-
-
-def _animation(folder: Path) -> None:
-    from .animation import animate, frame_strip
-
-    result = load_result(folder)
-    animate(result, folder, formats=("gif", "mp4"))
-    frame_strip(result)  # frames.png, for reports
+    result = load_result(summary["folder"])
+    if on_solved is not None:
+        on_solved(result)
+    wanted = {
+        "plots": cfg.output.plots if plots is None else plots,
+        "animation": cfg.output.animation if animation is None else animation,
+    }
+    if any(wanted.values()) and summary["interrupted"]:  # a stopped run ends now
+        record_not_run(result, planned_outputs(result, **wanted))
+    elif any(wanted.values()):
+        plan = partial(planned_outputs, result, **wanted)  # planned where Ctrl-C is post-processing's
+        postprocess(result, plan, show=_print_at_once if progress else None)
+    return result

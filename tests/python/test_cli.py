@@ -3,8 +3,10 @@
 import subprocess
 import sys
 
+import crutchgait
 import crutchgait_test_support as fixtures
 import pytest
+from PIL import Image
 
 
 def run(*args, cwd=None):
@@ -26,6 +28,16 @@ def test_info():
     assert "linear solvers: mumps" in p.stdout
     assert "female_160cm_60kg" in p.stdout
     assert "MTG sets:" in p.stdout and "anderson2007" in p.stdout
+
+
+def test_info_lists_the_muscle_groups_of_a_configuration(tmp_path):
+    config = tmp_path / "mtg.toml"
+    config.write_text('[actuation]\ntype = "mtg"\n')
+    p = run("info", config)
+    assert p.returncode == 0, p.stderr
+    rows = dict(line.split() for line in p.stdout.splitlines() if line.startswith("  "))
+    assert rows["knee_extension_r"] == '"knee_angle_r:extension"'
+    assert rows["back_flexion"] == '"lumbar_extension:flexion"'
 
 
 def test_check_ok_and_errors(tmp_path):
@@ -51,9 +63,16 @@ def test_plot_animate_compare(result_dir, tmp_path):
     p = run("plot", result_dir, "-o", tmp_path / "plots", "--format", "png")
     assert p.returncode == 0, p.stderr
     assert (tmp_path / "plots" / "grf.png").stat().st_size > 0
+    assert (tmp_path / "plots" / "report.pdf").read_bytes().startswith(b"%PDF")
     p = run("animate", result_dir, "-o", tmp_path / "anim", "--frames", "4", "--no-mp4")
     assert p.returncode == 0, p.stderr
     assert (tmp_path / "anim" / "animation.gif").is_file() and (tmp_path / "anim" / "frames.png").is_file()
+    p = run("animate", result_dir, "-o", tmp_path / "slow", "--speed", "0.5", "--fps", "10", "--no-mp4")
+    assert p.returncode == 0, p.stderr
+    with Image.open(tmp_path / "slow" / "animation.gif") as gif:
+        assert gif.n_frames == round(crutchgait.load_result(result_dir).duration * 10 / 0.5)
+    p = run("animate", result_dir, "--fps", "0")
+    assert p.returncode == 2 and "--fps: 0: expected a positive number" in p.stderr
     p = run("compare", result_dir, result_dir, "-o", tmp_path / "cmp", "--labels", "a", "b")
     assert p.returncode == 0, p.stderr
     assert (tmp_path / "cmp" / "compare_grf.pdf").is_file()
@@ -89,8 +108,8 @@ def test_the_solve_summary_prints_nan_for_numbers_written_as_null(result_dir, tm
 @pytest.mark.parametrize(
     "args,fragment",
     [
-        (["animate", "{result}", "--fps", "0", "--no-mp4"], "argument --fps: value '0'"),
-        (["animate", "{result}", "--frames", "-3", "--no-mp4"], "argument --frames: value '-3'"),
+        (["animate", "{result}", "--fps", "0", "--no-mp4"], "argument --fps: 0: expected a positive"),
+        (["animate", "{result}", "--frames", "-3", "--no-mp4"], "argument --frames: -3: expected a positive"),
         (["plot", "{result}", "-o", "{file}"], "expected a folder (it is a file)"),
         (["animate", "{result}", "-o", "{file}"], "expected a folder (it is a file)"),
         (["compare", "{result}", "-o", "{file}"], "expected a folder (it is a file)"),

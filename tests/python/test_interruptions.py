@@ -1,6 +1,6 @@
 """SIGINT and SIGTERM sent to running solves of both command lines, at several moments: each run ends within
-seconds with exit code 3 and a complete result folder recording the interruption; a second signal ends it
-at once; the stop file does what Ctrl-C does."""
+seconds with a complete result folder recording the interruption (exit code 3 while the engine works, 130
+during Python's post-processing); a second signal ends it at once; the stop file does what Ctrl-C does."""
 
 import json
 import signal
@@ -83,26 +83,35 @@ def test_a_signal_while_the_solver_iterates(cli, signum, solve_program, tmp_path
     wait_for_line(proc, "iter")
     out, err, seconds = stop(proc, signum)
     meta = assert_interrupted(proc, err, seconds, tmp_path / "run", signum)
-    if cli == "python":  # no plotting after a stop: recorded as not written
-        assert meta["not_written"] == ["plots", "animation"]
+    if cli == "python":  # no post-processing after a stop: its files recorded as not written
+        record = meta["postprocessing"]
+        assert record["interrupted"] and record["written"] == []
+        assert {"animation.gif", "frames.png"} <= set(record["not_written"])
         assert not (tmp_path / "run" / "plots").exists() and not (tmp_path / "run" / "animation.gif").exists()
 
 
 @pytest.mark.parametrize("signum", SIGNALS, ids=lambda s: signal.Signals(s).name)
-@pytest.mark.parametrize("step", ["plots", "animation"])
-def test_a_signal_while_python_plots_or_animates(step, signum, solve_program, tmp_path):
-    args = ["--no-plots"] if step == "animation" else []
-    proc = start("python", solve_program, QUICK, tmp_path, *args, plots=True)
+@pytest.mark.parametrize("moment", ["result:", "wrote the plots"])  # importing or plotting; animating
+def test_a_signal_while_python_plots_or_animates(moment, signum, solve_program, tmp_path):
+    proc = start("python", solve_program, QUICK, tmp_path, plots=True)
     folder = tmp_path / "run"
-    wait_for_file(proc, folder / "result.json")  # the engine is done: Python draws now
-    time.sleep(0.3)
-    out, err, seconds = stop(proc, signum)
-    meta = assert_interrupted(proc, err, seconds, folder, signum)
-    assert meta["not_written"] == (["plots", "animation"] if step == "plots" else ["animation"])
-    assert "after the solve ended (maximum iterations)" in meta["solver"]["stop_reason"]
-    for partial in ("plots", "animation.gif", "animation.mp4", "frames.png"):
-        assert not (folder / partial).exists(), partial
-    assert "not written: " in out
+    wait_for_line(proc, moment)
+    time.sleep(0.2)
+    _, err, seconds = stop(proc, signum)
+    assert proc.returncode == 130, err
+    assert "Traceback" not in err and seconds < SECONDS_TO_STOP, err
+    assert err.startswith("interrupted during ") and err.count("\n") == 1, err
+    if moment == "wrote the plots":
+        assert err.startswith("interrupted during the animation") and (folder / "plots" / "grf.png").is_file()
+    meta = assert_complete(folder)
+    assert meta["status"] == "maximum iterations"  # the solve itself was not interrupted
+    record = meta["postprocessing"]
+    assert record["interrupted"]  # not_written is empty when the steps were still being planned (imports)
+    if moment == "wrote the plots":
+        assert "animation.gif" in record["not_written"]
+    assert all((folder / f).is_file() for f in record["written"])
+    assert not any((folder / f).exists() for f in record["not_written"])
+    assert not [p for p in folder.rglob("*") if ".partial" in p.name]
 
 
 @pytest.mark.parametrize("cli", CLIS)

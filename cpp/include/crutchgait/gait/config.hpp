@@ -39,7 +39,8 @@ struct ActuationConfig {
   double residual_moment_bound = 5.0;  ///< N m, pelvis rotations
   double max_torque = 300.0;           ///< N m, bound of ideal joint torques
   bool passive_torques = true;         ///< range-limit torques and damping at every actuated joint
-  std::map<std::string, double> weakness;  ///< MTG generator name -> scale of its maximum torque
+  std::map<std::string, double>
+      weakness;  ///< muscle group or MTG generator name -> scale of its maximum torque
   /// The residual actuator bound of a pelvis translation (N) or rotation (N m).
   double residualBound(bool translation) const {
     return translation ? residual_force_bound : residual_moment_bound;
@@ -88,7 +89,7 @@ struct SolverConfig {
   double tolerance = 1e-6;
   int max_iterations = 3000;  ///< Ipopt iterations of the whole run, every continuation stage included
   ContinuationMode continuation = ContinuationMode::Auto;
-  int direct_iterations = 200;  ///< auto: the direct solve's share of max_iterations before continuation
+  int direct_iterations = 300;  ///< auto: the direct solve's share of max_iterations before continuation
   std::string linear_solver = "mumps";
   std::string hessian = "exact";  ///< exact, limited-memory
   int print_level = 0;            ///< Ipopt print_level; our own progress lines are always printed
