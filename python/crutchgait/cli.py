@@ -4,9 +4,9 @@ Exit codes: 0 success (`diagnose`: it ran, whatever it found), 2 user error (bad
 or missing files: a message, no traceback), 3 no success (`solve`): the solver did not converge, or it
 converged to a result that fails a physics check (the result folder is written either way, with its
 status), also when SIGINT or SIGTERM stopped the solve (the folder is written from the current iterate,
-status "interrupted"); 130 (`solve`) Ctrl-C or SIGTERM during the plots or the animation (the summary is
-printed before them; the finished files stay and result.json lists the others). A second signal ends the
-program at once."""
+status "interrupted"), and when Ctrl-C or SIGTERM stopped the plots or the animation (the summary is
+printed before them; the finished files stay and result.json lists the others): an interrupted run is no
+success, at whatever moment. A second signal ends the program at once."""
 
 from __future__ import annotations
 
@@ -20,7 +20,7 @@ from ._core import UserError  # a mistake of the user: reported as one line, exi
 EXIT_OK = 0
 EXIT_USER_ERROR = 2
 EXIT_SOLVER_FAILURE = 3
-EXIT_INTERRUPTED = 130  # Ctrl-C during post-processing (128 + SIGINT, as shells report it)
+EXIT_INTERRUPTED = EXIT_SOLVER_FAILURE  # Ctrl-C or SIGTERM during post-processing: no success either
 
 
 def models_dir() -> Path | None:

@@ -1,6 +1,7 @@
 """SIGINT and SIGTERM sent to running solves of both command lines, at several moments: each run ends within
-seconds with a complete result folder recording the interruption (exit code 3 while the engine works, 130
-during Python's post-processing); a second signal ends it at once; the stop file does what Ctrl-C does."""
+seconds with a complete result folder recording the interruption (exit code 3, while the engine works and
+during Python's post-processing alike); a second signal ends it at once; the stop file does what Ctrl-C
+does."""
 
 import json
 import signal
@@ -98,7 +99,7 @@ def test_a_signal_while_python_plots_or_animates(moment, signum, solve_program, 
     wait_for_line(proc, moment)
     time.sleep(0.2)
     _, err, seconds = stop(proc, signum)
-    assert proc.returncode == 130, err
+    assert proc.returncode == 3, err
     assert "Traceback" not in err and seconds < SECONDS_TO_STOP, err
     assert err.startswith("interrupted during ") and err.count("\n") == 1, err
     if moment == "wrote the plots":

@@ -1,6 +1,6 @@
 """Post-processing after a solve: every planned file written completely or not at all, result.json saying
 which; Ctrl-C keeps what is finished, prints one line and records the rest; the CLI prints the summary
-before plotting and exits with 130 when post-processing is interrupted."""
+before plotting and exits with 3 when post-processing is interrupted."""
 
 import json
 import signal
@@ -130,7 +130,7 @@ def test_cli_summary_before_the_plots_and_ctrl_c_during_the_animation(tmp_path):
             proc.send_signal(signal.SIGINT)  # during the animation
             break
     stdout, stderr = proc.communicate(timeout=300)
-    assert proc.returncode == 130, stderr
+    assert proc.returncode == 3, stderr
     summary = next(i for i, line in enumerate(lines) if line.startswith("status: maximum iterations"))
     result_line = next(i for i, line in enumerate(lines) if line.startswith("result: "))
     assert summary < result_line < len(lines) - 1  # the summary came before the plots were written
