@@ -368,7 +368,7 @@ Json solverJson(const GaitResult& r) {
             {"hessian", t.hessian_evaluations}}}};
 }
 
-Json contactSummaries(const GaitResult& r, const multibody::Model& model, Json& peaks, Json& mean_grf) {
+Json contactSummaries(const GaitResult& r, Json& peaks, Json& mean_grf) {
   Json contacts = Json::array();
   peaks = Json::object();
   const Eigen::Index n = r.time.size();
@@ -476,7 +476,7 @@ Json resultDocument(const GaitResult& r, const multibody::Model& model, const st
   versions["crutchgait"] = CRUTCHGAIT_VERSION;
   for (const auto& [k, v] : r.versions) versions[k] = v;
   Json peaks, mean_grf;
-  const Json contacts = contactSummaries(r, model, peaks, mean_grf);
+  const Json contacts = contactSummaries(r, peaks, mean_grf);
   std::vector<std::string> warnings = r.ocp.warnings;
   warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
   warnings.insert(warnings.end(), contents.warnings.begin(), contents.warnings.end());
