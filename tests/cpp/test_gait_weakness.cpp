@@ -26,10 +26,8 @@ struct Extensor {
 
 Extensor kneeExtensor(const gait::GaitConfig& config, const gait::GaitResult& r) {
   const multibody::Model model(gait::modelSpecFor(config));
-  std::vector<int> actuated;
-  for (int i = 0; i < model.nq(); ++i)
-    if (model.coordinates()[i].name.rfind("pelvis_", 0) != 0) actuated.push_back(i);
-  for (const biomech::MtgPair& p : gait::mtgPairsFor(config, model, actuated, r.body_weight_n / 9.80665))
+  for (const biomech::MtgPair& p :
+       gait::mtgPairsFor(config, model, gait::actuatedCoordinates(model), r.body_weight_n / 9.80665))
     if (p.coordinate == "knee_angle_l") {
       const bool positive = p.positive.name == "knee_angle_l:extension";
       return {

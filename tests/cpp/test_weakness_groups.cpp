@@ -26,11 +26,7 @@ struct ModelGroups {
 ModelGroups groupsOf(const std::string& dimension) {
   const gait::GaitConfig config = run::parseConfigToml(
       "[model]\ndimension = \"" + dimension + "\"\n[actuation]\ntype = \"mtg\"\n", "w.toml");
-  const multibody::Model model(gait::modelSpecFor(config));
-  std::vector<int> actuated;
-  for (int i = 0; i < model.nq(); ++i)
-    if (model.coordinates()[i].name.rfind("pelvis_", 0) != 0) actuated.push_back(i);
-  return {gait::weaknessGroups(model, gait::mtgPairsFor(config, model, actuated, 60.0))};
+  return {gait::weaknessGroupsFor(config)};
 }
 
 }  // namespace

@@ -255,6 +255,13 @@ std::string resolveConfigPath(const std::string& file, const std::string& base_d
   return p.is_absolute() ? file : (std::filesystem::path(base_dir) / p).string();
 }
 
+std::vector<int> actuatedCoordinates(const multibody::Model& model) {
+  std::vector<int> out;
+  for (int i = 0; i < model.nq(); ++i)
+    if (!isRoot(model.coordinates()[i])) out.push_back(i);
+  return out;
+}
+
 multibody::ModelSpec modelSpecFor(const GaitConfig& config, const std::string& base_dir) {
   if (!config.model.file.empty()) return io::readModelFile(resolveConfigPath(config.model.file, base_dir));
   biomech::Subject subject;

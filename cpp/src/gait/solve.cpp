@@ -171,9 +171,8 @@ GaitResult gaitResultFrom(const GaitProblem& g, const nlp::OcpResult& ocp) {
 
 namespace {
 
-/// One solve of a run: its problem, its result and its record.
+/// One solve of a run: its result and its record (its problem, tapes and all, ends with the solve).
 struct StageRun {
-  std::unique_ptr<GaitProblem> problem;
   GaitResult result;
   SolveStage stage;
   bool stalled = false;  ///< stopped by the stall rule, not by the user
@@ -209,18 +208,18 @@ StageRun runStage(const GaitConfig& config, SolveStage stage,
                   const std::optional<nlp::NlpIterate>& warm_start, const GaitSolveOptions& options,
                   bool watch_stall = false) {
   StageRun run;
-  run.problem = buildGaitProblem(config, options.base_dir);
+  const std::unique_ptr<GaitProblem> problem = buildGaitProblem(config, options.base_dir);
   nlp::OcpSolveOptions solve;
-  solve.transcription.scaling = run.problem->scaling;
+  solve.transcription.scaling = problem->scaling;
   solve.solver.ipopt = ipoptOptionsFor(config);
   solve.solver.ipopt.set("max_iter", stage.iteration_limit);
   solve.solver.progress = options.progress;
   solve.solver.progress_every = options.progress_every;
   solve.solver.stop_file = options.stop_file;
   solve.solver.on_iteration = stallWatch(options, watch_stall, run.stalled);
-  solve.warm_start = warm_start ? warm_start : run.problem->warm_start;
-  const nlp::OcpResult ocp = nlp::solveOcp(run.problem->ocp, {run.problem->mesh}, run.problem->guess, solve);
-  run.result = gaitResultFrom(*run.problem, ocp);
+  solve.warm_start = warm_start ? warm_start : problem->warm_start;
+  const nlp::OcpResult ocp = nlp::solveOcp(problem->ocp, {problem->mesh}, problem->guess, solve);
+  run.result = gaitResultFrom(*problem, ocp);
   if (run.stalled) run.result.ocp.status_text = stallText();
   stage.iterations = ocp.iterations;
   stage.seconds = ocp.nlp.timing.total;

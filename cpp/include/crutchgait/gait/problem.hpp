@@ -87,6 +87,9 @@ std::unique_ptr<GaitProblem> buildGaitProblem(const GaitConfig& config, const st
 /// The model of a configuration (subject, custom subject or model file, in the configured dimension).
 multibody::ModelSpec modelSpecFor(const GaitConfig& config, const std::string& base_dir = ".");
 
+/// The coordinates the joints drive: every one but the pelvis's six (the root, moved by residuals only).
+std::vector<int> actuatedCoordinates(const multibody::Model& model);
+
 /// Mesh breaks at the schedule's window edges, `intervals` in total, distributed by segment length.
 transcription::Mesh scheduleMesh(const std::vector<double>& edges, int intervals, int degree);
 

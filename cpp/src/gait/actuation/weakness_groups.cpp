@@ -62,11 +62,7 @@ std::vector<WeaknessGroup> weaknessGroups(const multibody::Model& model,
 
 std::vector<WeaknessGroup> weaknessGroupsFor(const GaitConfig& config, const std::string& base_dir) {
   const multibody::Model model(modelSpecFor(config, base_dir));
-  std::vector<int> actuated;
-  for (int i = 0; i < model.nq(); ++i)
-    if (model.coordinates()[i].name.rfind("pelvis_", 0) != 0) actuated.push_back(i);
-  const double mass = model.totalMass();
-  return weaknessGroups(model, mtgPairsFor(config, model, actuated, mass));
+  return weaknessGroups(model, mtgPairsFor(config, model, actuatedCoordinates(model), model.totalMass()));
 }
 
 std::map<std::string, double> generatorWeakness(const std::vector<WeaknessGroup>& groups,
