@@ -203,6 +203,47 @@ def _compare(args) -> int:
     return EXIT_OK
 
 
+def _replay(args) -> int:
+    import numpy as np
+
+    result = _load(args.result_dir)
+    r = result.replay()
+    intervals = r["intervals"]
+    worst = sorted(intervals, key=lambda e: -e["relative_error"])[:5]
+    duration = result.duration
+    print(f"interval by interval ({len(intervals)} intervals, each from its own collocation state):")
+    for e in worst:
+        where = f"{100 * e['t_start_s'] / duration:.1f}-{100 * e['t_end_s'] / duration:.1f} % of the cycle"
+        print(
+            f"  interval {e['interval']} ({where}): relative error {e['relative_error']:.3g}, "
+            f"{e['state']} off by {_state_size(result, e['state'], e['absolute_error'])}"
+            + (f" ({e['failure']})" if e["failure"] else "")
+        )
+    print("whole cycle from the initial state (open loop: the drift grows):")
+    drift = sorted(r["drift"].items(), key=lambda kv: -kv[1])[:5]
+    for name, d in drift:
+        size = _state_size(result, name, d)
+        departs = r["departure_time_s"][name]
+        when = f"beyond at {100 * departs / duration:.1f} %"
+        if np.isnan(departs):
+            when = "never beyond 1 deg / 1 cm"
+        print(f"  {name}: largest drift {size}, {when}")
+    if r["failure"]:
+        print(f"  the integration stopped early (the drift is that of the part before): {r['failure']}")
+    return EXIT_OK
+
+
+def _state_size(result, state: str, value: float) -> str:
+    """A coordinate's or speed's error in the units a reader thinks in: degrees or centimetres (per s)."""
+    import numpy as np
+
+    coordinate = state.removesuffix("_speed")
+    rate = "/s" if coordinate != state else ""
+    if result.unit("coordinates.mot", coordinate) == "m":
+        return f"{100 * value:.3g} cm{rate}"
+    return f"{np.degrees(value):.3g} deg{rate}"
+
+
 def _positive(convert):
     """An argparse type: the text as `convert` (int or float), which must be positive."""
     noun = "an integer" if convert is int else "a number"
@@ -288,6 +329,13 @@ def build_parser() -> argparse.ArgumentParser:
         help="also check the exact derivatives against finite differences (dense: coarse meshes only)",
     )
     diagnose.set_defaults(run=_diagnose)
+
+    replay = sub.add_parser(
+        "replay",
+        help="forward-simulate a result with the contact laws: mesh error per interval and whole-cycle drift",
+    )
+    replay.add_argument("result_dir", help="a result folder (or its result.json)")
+    replay.set_defaults(run=_replay)
 
     plot = sub.add_parser("plot", help="all figures of a result folder (PNG and PDF) and its one-page report")
     plot.add_argument("result_dir")

@@ -275,6 +275,41 @@ def convergence_figure(result, results=None, labels=None):
     return fig
 
 
+def mesh_error_figure(result, results=None, labels=None):
+    """Per mesh interval, the relative error of the collocation states against the model's forward dynamics
+    integrated across the interval (log axis), over the gait cycle; the worst intervals named."""
+    styler = LineStyler(results or [result], labels)
+    figure = PanelFigure(1, 1, PanelGrid(panel=(7.5, 3.0), left=1.0))
+    fig, ax = figure.fig, figure.axes[0]
+    for ri, r in styler:
+        intervals = (r.mesh_error or {}).get("intervals", [])
+        if not intervals:
+            continue
+        starts = [e["t_start_s"] for e in intervals] + [intervals[-1]["t_end_s"]]
+        edges = [100.0 * t / r.duration for t in starts]
+        values = [max(float(e["relative_error"]), 1e-16) for e in intervals]
+        ax.stairs(values, edges, color=f"C{ri}", label=labels[ri] if labels else None)
+        for e in sorted(intervals, key=lambda e: -float(e["relative_error"]))[:3]:
+            mid = 50.0 * (e["t_start_s"] + e["t_end_s"]) / r.duration
+            ax.annotate(
+                e["state"],
+                (mid, max(float(e["relative_error"]), 1e-16)),
+                fontsize="x-small",
+                rotation=20,
+                ha="right" if mid > 75.0 else "left",
+                va="bottom",
+                color=f"C{ri}",
+            )
+    if ax.patches or ax.lines:
+        ax.set_yscale("log")
+    _cycle_axes(ax, "relative error", "integrated forward dynamics vs collocation, per interval")
+    if labels:
+        ax.legend(fontsize="small")
+    worst = ", ".join(f"{r.mesh_error['max_relative_error']:.2g}" for r in styler.results if r.mesh_error)
+    figure.title(f"Mesh error (largest {worst})" if worst else "Mesh error (not estimated)")
+    return fig
+
+
 FIGURES = {
     "grf": grf_figure,
     "joint_angles": joint_angles_figure,
@@ -282,12 +317,18 @@ FIGURES = {
     "activations": activations_figure,
     "residuals": residuals_figure,
     "convergence": convergence_figure,
+    "mesh_error": mesh_error_figure,
 }
 
 
 def figure_stems(results) -> list[str]:
-    """The figures that apply to the results (activations only when every result has MTG activations)."""
-    return [s for s in FIGURES if s != "activations" or all(r.activations for r in results)]
+    """The figures that apply to the results (activations only when every result has MTG activations, the mesh
+    error only when every result has its estimate)."""
+    applies = {
+        "activations": all(r.activations for r in results),
+        "mesh_error": all(r.mesh_error for r in results),
+    }
+    return [s for s in FIGURES if applies.get(s, True)]
 
 
 def save(fig, out_dir: str | Path, stem: str, formats: Sequence[str] = FORMATS) -> list[Path]:

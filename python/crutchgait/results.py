@@ -174,6 +174,25 @@ class Result:
         return list(self.metadata.get("stages", []))
 
     @property
+    def mesh_error(self) -> dict | None:
+        """The mesh error estimate: each interval integrated with the model's forward dynamics and contact
+        laws under the solution's controls and compared with the collocation states (`max_relative_error`,
+        `worst_interval`, `worst_state`, and per interval `t_start_s`, `t_end_s`, `relative_error`, `state`,
+        `absolute_error`); None when the run has none (e.g. results written before it existed)."""
+        return self.metadata.get("mesh_error")
+
+    def replay(self) -> dict:
+        """Forward-simulate this solution with the model's forward dynamics and contact laws under its
+        controls (rebuilt from the folder's `config.toml` and `nlp_iterate.csv`): `intervals`, each interval
+        from its own collocation state (the mesh error); and over the whole cycle from the initial state
+        alone, `q` and `qd` at the state nodes `time` beside the solution's `q_solution`, per coordinate its
+        largest `drift` (rad or m) and `departure_time_s` (first time beyond 1° or 1 cm; NaN if never),
+        `failure` if the integration stopped early. An open-loop gait is unstable: the drift grows."""
+        from . import _core
+
+        return _core.replay(str(self.path))
+
+    @property
     def objective(self) -> float:
         return float(self.metadata["objective"])
 

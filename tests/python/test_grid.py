@@ -14,6 +14,7 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import crutchgait
+import numpy as np
 import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "benchmarks"))
@@ -56,3 +57,8 @@ def test_grid_row_is_a_physical_success_within_budget(results, name):
     assert sum(s["iterations"] for s in r.stages) == r.iterations
     terms = r.metadata["objective_terms"]
     assert all(v >= 0.0 for v in terms.values()), terms
+    # Every converged run carries its mesh error estimate, one finite entry per mesh interval.
+    intervals = r.mesh_error["intervals"]
+    assert len(intervals) == r.metadata["config"]["mesh"]["intervals"]
+    assert all(np.isfinite(e["relative_error"]) and not e["failure"] for e in intervals), name
+    assert r.mesh_error["max_relative_error"] == max(e["relative_error"] for e in intervals)

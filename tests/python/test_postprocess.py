@@ -73,7 +73,9 @@ def test_ctrl_c_during_the_animation_keeps_the_plots(result, monkeypatch, capsys
     assert not (result.path / "animation.gif").exists() and not (result.path / "animation.mp4").exists()
     assert _partial_files(result.path) == []
     err = capsys.readouterr().err
-    assert err.count("\n") == 1 and err.startswith("interrupted during the animation: kept 5 finished files")
+    kept = len(record["written"])
+    assert err.count("\n") == 1
+    assert err.startswith(f"interrupted during the animation: kept {kept} finished files")
 
 
 def test_ctrl_c_while_a_figure_is_saved_leaves_no_truncated_file(result, monkeypatch):

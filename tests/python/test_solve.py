@@ -17,6 +17,7 @@ def test_solve_writes_a_complete_result_even_when_stopped_early(tmp_path):
     assert not result.success
     assert result.status == "maximum iterations"
     assert result.metadata["iterations"] == 3
+    assert result.mesh_error is None  # estimated for converged solutions only
     assert (tmp_path / "run" / "plots" / "grf.png").stat().st_size > 0
     assert set(result.grf) == {"foot_r", "foot_l", "crutch_r", "crutch_l"}
     assert (

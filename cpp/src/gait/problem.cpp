@@ -305,18 +305,21 @@ transcription::Mesh scheduleMesh(const std::vector<double>& schedule_edges, int 
   return transcription::Mesh::fromBreaks(breaks, degree);
 }
 
-void evaluateNode(const GaitProblem& g, const ocp::NodeInput<AD>& in, NodeContext& n) {
+void evaluateNode(const GaitProblem& g, const ocp::NodeInput<AD>& in, NodeContext& n,
+                  const NodeEvaluation& how) {
   const multibody::Model& model = *g.model;
   const VariableLayout& l = g.layout;
   n.in = &in;
   n.q = in.x.segment(l.q, l.nq);
   n.qd = in.x.segment(l.qd, l.nq);
-  n.qdd = std::visit([&](const auto& a) { return VectorAD(a.accelerations(in.x, in.u)); }, g.actuation);
+  n.qdd = how.accelerations
+              ? *how.accelerations
+              : std::visit([&](const auto& a) { return VectorAD(a.accelerations(in.x, in.u)); }, g.actuation);
   multibody::Data<AD>& data = n.data.emplace(model);
   multibody::forwardKinematics<AD>(model, data, n.q, n.qd, VectorAD::Zero(l.nq));
   evaluateContacts(model, data, g.contacts, n.contact);
   n.law_resultant = n.contact.resultant;
-  if (l.grf_x) useGrfVariables(g, in, n.contact);
+  if (l.grf_x && !how.contact_laws) useGrfVariables(g, in, n.contact);
   n.tau_id = multibody::inverseDynamics<AD>(model, data, n.q, n.qd, n.qdd, n.contact.external);
   const int na = static_cast<int>(g.actuated.size());
   n.joint_torque.resize(na);

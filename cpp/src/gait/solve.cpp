@@ -9,6 +9,7 @@
 
 #include "crutchgait/gait/continuation.hpp"
 #include "crutchgait/gait/guess.hpp"
+#include "crutchgait/gait/physical_dynamics.hpp"
 #include "crutchgait/gait/physics_checks.hpp"
 #include "crutchgait/multibody.hpp"
 
@@ -202,11 +203,22 @@ std::string stallText() {
   return s.str();
 }
 
+/// The mesh error of a stage's solution, or a warning saying why there is none.
+void estimateMeshError(const GaitProblem& problem, const nlp::OcpResult& ocp, GaitResult& result) {
+  if (!ocp.success || ocp.phases.empty()) return;  // an unconverged iterate may not even integrate
+  try {
+    result.mesh_errors = meshErrors(problem, ocp);
+  } catch (const std::exception& e) {
+    result.warnings.push_back(std::string("no mesh error estimate: ") + e.what());
+  }
+}
+
 /// Solves `config` once, within `stage.iteration_limit` iterations; from `warm_start` when given (a
-/// continuation stage), else from the configuration's own guess.
+/// continuation stage), else from the configuration's own guess. `final` stages (those whose result the
+/// run may return) get their mesh error estimated.
 StageRun runStage(const GaitConfig& config, SolveStage stage,
                   const std::optional<nlp::NlpIterate>& warm_start, const GaitSolveOptions& options,
-                  bool watch_stall = false) {
+                  bool final, bool watch_stall = false) {
   StageRun run;
   const std::unique_ptr<GaitProblem> problem = buildGaitProblem(config, options.base_dir);
   nlp::OcpSolveOptions solve;
@@ -220,6 +232,7 @@ StageRun runStage(const GaitConfig& config, SolveStage stage,
   solve.warm_start = warm_start ? warm_start : problem->warm_start;
   const nlp::OcpResult ocp = nlp::solveOcp(problem->ocp, {problem->mesh}, problem->guess, solve);
   run.result = gaitResultFrom(*problem, ocp);
+  if (final) estimateMeshError(*problem, ocp, run.result);
   if (run.stalled) run.result.ocp.status_text = stallText();
   stage.iterations = ocp.iterations;
   stage.seconds = ocp.nlp.timing.total;
@@ -251,7 +264,7 @@ GaitResult solveGait(const GaitConfig& config, const GaitSolveOptions& options) 
   // Without an easier neighbour there is nothing to turn to: the direct solve gets the whole budget.
   const int direct_limit = path.empty() ? budget : std::min(budget, config.solver.direct_iterations);
   StageRun direct =
-      runStage(config, stageOf(config, "direct", direct_limit), std::nullopt, options, !path.empty());
+      runStage(config, stageOf(config, "direct", direct_limit), std::nullopt, options, true, !path.empty());
   std::vector<SolveStage> stages{direct.stage};
   if (path.empty() || direct.result.success() || interrupted(direct)) {
     direct.result.stages = stages;
@@ -271,7 +284,7 @@ GaitResult solveGait(const GaitConfig& config, const GaitSolveOptions& options) 
     announce(options, stage, why);
     why.clear();
     if (previous) stretchStride(*previous, path[k].gait.stride);
-    StageRun run = runStage(stage_config, std::move(stage), previous, options);
+    StageRun run = runStage(stage_config, std::move(stage), previous, options, target);
     used += run.stage.iterations;
     stages.push_back(run.stage);
     const bool stop = interrupted(run) || !run.result.ocp.success;  // a stage that did not converge ends it

@@ -1,4 +1,5 @@
 // Python view of the crutch-gait layer: solve a validated configuration and write its result folder.
+#include <pybind11/eigen.h>
 #include <pybind11/iostream.h>
 #include <pybind11/stl.h>
 
@@ -9,6 +10,7 @@
 #include "bindings.hpp"
 #include "crutchgait/gait/actuation/weakness_groups.hpp"
 #include "crutchgait/gait/pattern.hpp"
+#include "crutchgait/gait/replay.hpp"
 #include "crutchgait/run/config_file.hpp"
 #include "crutchgait/run/gait_run.hpp"
 #include "crutchgait/user_error.hpp"
@@ -102,9 +104,58 @@ py::list gaitPatterns(const std::string& injured_side) {
   return out;
 }
 
+py::list intervalErrorList(const std::vector<nlp::IntervalError>& errors) {
+  py::list out;
+  for (const nlp::IntervalError& e : errors) {
+    py::dict d;
+    d["interval"] = e.interval;
+    d["t_start_s"] = e.t_start;
+    d["t_end_s"] = e.t_end;
+    d["degree"] = e.degree;
+    d["relative_error"] = e.relative_error;
+    d["state"] = e.worst_state;
+    d["absolute_error"] = e.absolute_error;
+    d["integrator_steps"] = e.integrator_steps;
+    d["failure"] = e.failure;
+    out.append(d);
+  }
+  return out;
+}
+
+/// The forward simulation of a result folder's solution (gait::replayCycle) as plain Python values.
+py::dict replayFolder(const std::string& folder) {
+  gait::CycleReplay r;
+  {
+    py::gil_scoped_release release;
+    const gait::SolvedCycle cycle = gait::loadSolvedCycle(folder);
+    r = gait::replayCycle(*cycle.problem, cycle.result);
+  }
+  py::dict drift, departure;
+  for (size_t i = 0; i < r.coordinates.size(); ++i) {
+    drift[py::str(r.coordinates[i])] = r.drift[static_cast<int>(i)];
+    departure[py::str(r.coordinates[i])] = r.departure_time[static_cast<int>(i)];
+  }
+  py::dict out;
+  out["time"] = r.time;
+  out["coordinates"] = r.coordinates;
+  out["q"] = r.q;
+  out["qd"] = r.qd;
+  out["q_solution"] = r.q_solution;
+  out["drift"] = drift;
+  out["departure_time_s"] = departure;
+  out["intervals"] = intervalErrorList(r.intervals);
+  out["integrator_steps"] = r.integrator_steps;
+  out["failure"] = r.failure;
+  return out;
+}
+
 }  // namespace
 
 void bindGait(py::module_& m) {
+  m.def("replay", &replayFolder, py::arg("folder"),
+        "Forward simulation of a result folder's solution with the model's contact laws: interval by "
+        "interval (the mesh error) and over the whole cycle from the initial state (the drift) "
+        "(gait::replayCycle).");
   m.def("config_file_of", &run::configFileOf, py::arg("path"),
         "The configuration file a run's argument names: itself, or a result folder's (or its result.json's) "
         "config.toml (run::configFileOf).");

@@ -443,6 +443,35 @@ Json stagesJson(const GaitResult& r) {
   return out;
 }
 
+/// The mesh error estimate: the largest relative error, where it is, and every interval.
+Json meshErrorJson(const GaitResult& r) {
+  if (r.mesh_errors.empty()) return nullptr;
+  Json intervals = Json::array();
+  const nlp::IntervalError* worst = &r.mesh_errors.front();
+  for (const nlp::IntervalError& e : r.mesh_errors) {
+    if (e.relative_error > worst->relative_error) worst = &e;
+    intervals.push_back({{"interval", e.interval},
+                         {"t_start_s", number(e.t_start)},
+                         {"t_end_s", number(e.t_end)},
+                         {"degree", e.degree},
+                         {"relative_error", number(e.relative_error)},
+                         {"state", e.worst_state},
+                         {"absolute_error", number(e.absolute_error)},
+                         {"integrator_steps", e.integrator_steps},
+                         {"failure", e.failure}});
+  }
+  return {{"method",
+           "each interval integrated from its initial state with the model's forward dynamics and contact "
+           "laws under the interval's control polynomials (Dormand-Prince 5(4), relative tolerance 1e-9); "
+           "relative error = |integrated - collocation state| / (1 + max |state|), over q and q' at the "
+           "interval's nodes"},
+          {"max_relative_error", number(worst->relative_error)},
+          {"worst_interval", worst->interval},
+          {"worst_state", worst->worst_state},
+          {"worst_absolute_error", number(worst->absolute_error)},
+          {"intervals", intervals}};
+}
+
 /// Per coordinate: its bounds and the share of the cycle spent within the margin of each [degrees, %].
 Json jointLimitsJson(const GaitResult& r) {
   Json out = Json::object();
@@ -507,6 +536,7 @@ Json resultDocument(const GaitResult& r, const multibody::Model& model, const st
           {"mean_grf", mean_grf},
           {"physics_checks", physicsChecksJson(r)},
           {"joint_limits", jointLimitsJson(r)},
+          {"mesh_error", meshErrorJson(r)},
           {"parameters", parameters},
           {"worst_violations", violations},
           {"warnings", warnings},

@@ -241,6 +241,14 @@ gait::GaitResult syntheticGaitResult(const SyntheticResultOptions& options) {
     }
   }
 
+  // A mesh error estimate per interval between samples, largest near the middle of the cycle.
+  for (int k = 0; k + 1 < n; ++k) {
+    const double mid = 0.5 * (r.time(k) + r.time(k + 1)) / duration;
+    const double relative = 1e-5 * std::exp(8.0 * std::exp(-40.0 * (mid - 0.5) * (mid - 0.5)));
+    r.mesh_errors.push_back(
+        {k, r.time(k), r.time(k + 1), 1, relative, actuated[0] + "_speed", 2.0 * relative, 10 + k, ""});
+  }
+
   // The OCP view: one phase, states = coordinates and speeds at the nodes, controls = accelerations at
   // the interval midpoints.
   nlp::PhaseSolution phase;

@@ -93,8 +93,15 @@ std::vector<int> actuatedCoordinates(const multibody::Model& model);
 /// Mesh breaks at the schedule's window edges, `intervals` in total, distributed by segment length.
 transcription::Mesh scheduleMesh(const std::vector<double>& edges, int intervals, int degree);
 
+/// How evaluateNode departs from the problem's own formulation (for checks of a solution).
+struct NodeEvaluation {
+  const VectorAD* accelerations = nullptr;  ///< these q'' instead of the variables'
+  bool contact_laws = false;                ///< the laws' forces even with contact.grf = "controls"
+};
+
 /// Kinematics, contact forces, inverse dynamics and actuator torques at one node.
-void evaluateNode(const GaitProblem& problem, const ocp::NodeInput<AD>& in, NodeContext& node);
+void evaluateNode(const GaitProblem& problem, const ocp::NodeInput<AD>& in, NodeContext& node,
+                  const NodeEvaluation& how = {});
 
 /// A path to a file of the configuration: absolute as given, else relative to `base_dir`.
 std::string resolveConfigPath(const std::string& file, const std::string& base_dir);

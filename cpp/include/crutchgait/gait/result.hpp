@@ -13,6 +13,7 @@
 #include "crutchgait/gait/continuation.hpp"
 #include "crutchgait/gait/physics_check.hpp"
 #include "crutchgait/multibody/model.hpp"
+#include "crutchgait/nlp/interval_error.hpp"
 #include "crutchgait/nlp/ocp_solver.hpp"
 
 namespace crutchgait::gait {
@@ -70,6 +71,9 @@ struct GaitResult {
   std::vector<PhysicsCheck> physics_checks;  ///< every check, evaluated on every written sample
   std::vector<JointLimitTime> joint_limits;  ///< per actuated rotational coordinate
   std::vector<std::string> warnings;         ///< e.g. a joint held at its range limit
+  /// Per mesh interval, how far the model's forward dynamics under the solution's controls depart from the
+  /// collocation states (physical_dynamics.hpp); empty when not estimated (an intermediate stage).
+  std::vector<nlp::IntervalError> mesh_errors;
   /// Every solve the run made (the direct solve, and a continuation's stages); the result is the last
   /// stage's when it is a success, the direct solve's otherwise. Empty for a result built from an OCP
   /// result alone (gaitResultFrom).

@@ -1,0 +1,53 @@
+"""Forward simulation of a solved cycle (Result.replay, crutchgait replay): interval by interval it reproduces
+the mesh error the solve recorded, over the whole cycle it reports the open-loop drift; a folder without a
+solution is one clear error."""
+
+import subprocess
+import sys
+
+import crutchgait
+import numpy as np
+import pytest
+
+SMALL = "[mesh]\nintervals = 12\n"
+
+
+@pytest.fixture(scope="module")
+def solved(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("replay") / "run"
+    result = crutchgait.solve(SMALL, folder, progress=False, plots=False, animation=False)
+    assert result.success, result.status
+    return result
+
+
+def test_replay_reproduces_the_recorded_mesh_error_and_reports_the_drift(solved):
+    r = solved.replay()
+    recorded = solved.mesh_error["intervals"]
+    assert len(r["intervals"]) == len(recorded) == 12
+    for mine, theirs in zip(r["intervals"], recorded, strict=True):
+        assert mine["relative_error"] == pytest.approx(theirs["relative_error"], rel=1e-9, abs=1e-15)
+        assert mine["state"] == theirs["state"]
+    assert r["coordinates"] == list(r["drift"])
+    assert r["q"].shape == r["q_solution"].shape == (len(r["time"]), len(r["coordinates"]))
+    np.testing.assert_array_equal(r["q"][0], r["q_solution"][0])  # the replay starts on the solution
+    assert all(d >= 0.0 for d in r["drift"].values())
+    # Open loop, the motion leaves the solution within the cycle (a gait is unstable without feedback).
+    assert max(r["drift"].values()) > np.radians(1.0)
+
+
+def test_cli_replay_prints_both_views(solved):
+    done = subprocess.run(
+        [sys.executable, "-m", "crutchgait", "replay", str(solved.path)], capture_output=True, text=True
+    )
+    assert done.returncode == 0, done.stderr
+    assert "interval by interval (12 intervals" in done.stdout
+    assert "whole cycle from the initial state" in done.stdout
+
+
+def test_cli_replay_of_a_folder_without_a_solution_is_one_line_exit_2(tmp_path):
+    (tmp_path / "result.json").write_text("{}")
+    done = subprocess.run(
+        [sys.executable, "-m", "crutchgait", "replay", str(tmp_path)], capture_output=True, text=True
+    )
+    assert done.returncode == 2, done.stderr
+    assert done.stderr.count("\n") == 1 and "Traceback" not in done.stderr
