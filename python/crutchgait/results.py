@@ -192,6 +192,15 @@ class Result:
 
         return _core.replay(str(self.path))
 
+    def physics(self):
+        """The physics of this result's problem at any state (`_core.GaitPhysics`): `contact_forces(q, qd)`
+        per contact (rows in `contact_names` order, N, ground axes) and `state_derivative(x, u)` with the
+        forward dynamics under them (`state_names`, `control_names` as in states.sto / controls.sto, SI
+        units: radians, not the tables' degrees)."""
+        from . import _core
+
+        return _core.GaitPhysics.of_folder(str(self.path))
+
     @property
     def objective(self) -> float:
         return float(self.metadata["objective"])

@@ -51,3 +51,19 @@ def test_cli_replay_of_a_folder_without_a_solution_is_one_line_exit_2(tmp_path):
     )
     assert done.returncode == 2, done.stderr
     assert done.stderr.count("\n") == 1 and "Traceback" not in done.stderr
+
+
+def test_the_contact_laws_from_python_reproduce_the_written_forces(solved):
+    physics = solved.physics()
+    names = solved.replay()["coordinates"]
+    q = solved.configuration_matrix(names)
+    qd = np.column_stack([solved.speeds[n] for n in names])
+    for k in range(len(solved.time)):
+        forces = physics.contact_forces(q[k], qd[k])
+        for row, contact in enumerate(physics.contact_names):
+            np.testing.assert_allclose(forces[row], solved.grf[contact]["force"][k], atol=1e-6, rtol=1e-9)
+    x = np.zeros(len(physics.state_names))
+    u = np.zeros(len(physics.control_names))
+    assert np.all(np.isfinite(physics.state_derivative(x + 0.01, u)))
+    with pytest.raises(ValueError, match="the state vector has 3 entries, expected"):
+        physics.state_derivative(x[:3], u)

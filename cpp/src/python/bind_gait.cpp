@@ -9,6 +9,7 @@
 
 #include "bindings.hpp"
 #include "crutchgait/gait/actuation/weakness_groups.hpp"
+#include "crutchgait/gait/gait_physics.hpp"
 #include "crutchgait/gait/pattern.hpp"
 #include "crutchgait/gait/replay.hpp"
 #include "crutchgait/run/config_file.hpp"
@@ -149,9 +150,33 @@ py::dict replayFolder(const std::string& folder) {
   return out;
 }
 
+void bindGaitPhysics(py::module_& m) {
+  py::class_<gait::GaitPhysics>(
+      m, "GaitPhysics",
+      "The physics of a gait problem at any state: the contact laws' forces and the "
+      "state derivative with forward dynamics under them (gait::GaitPhysics).")
+      .def_static("of_folder", &gait::GaitPhysics::ofFolder, py::arg("folder"),
+                  "The problem of a result folder's config.toml.")
+      .def_static(
+          "of_config",
+          [](const std::string& toml, const std::string& source, const std::string& base_dir) {
+            return gait::GaitPhysics(gait::buildGaitProblem(run::parseConfigToml(toml, source), base_dir));
+          },
+          py::arg("toml"), py::arg("source"), py::arg("base_dir"),
+          "The problem of a configuration (TOML text).")
+      .def_property_readonly("state_names", &gait::GaitPhysics::stateNames)
+      .def_property_readonly("control_names", &gait::GaitPhysics::controlNames)
+      .def_property_readonly("contact_names", &gait::GaitPhysics::contactNames)
+      .def("state_derivative", &gait::GaitPhysics::stateDerivative, py::arg("x"), py::arg("u"),
+           "x' = f(x, u): q'' from the forward dynamics with the contact laws, the other states as declared.")
+      .def("contact_forces", &gait::GaitPhysics::contactForces, py::arg("q"), py::arg("qd"),
+           "Per contact (rows, in contact_names order) the laws' resultant force [N] in ground axes.");
+}
+
 }  // namespace
 
 void bindGait(py::module_& m) {
+  bindGaitPhysics(m);
   m.def("replay", &replayFolder, py::arg("folder"),
         "Forward simulation of a result folder's solution with the model's contact laws: interval by "
         "interval (the mesh error) and over the whole cycle from the initial state (the drift) "
