@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "crutchgait/nlp/interval_error.hpp"
+#include "crutchgait/nlp/mesh_refinement.hpp"
 #include "crutchgait/nlp/ocp_solver.hpp"
 #include "crutchgait/numerics/dormand_prince.hpp"
 #include "crutchgait/testing/test_problems.hpp"
@@ -106,4 +107,43 @@ TEST_CASE("a perturbed node shows up in its interval, named by its state") {
   CHECK(errors[3].relative_error > 100 * clean);
   CHECK(errors[3].worst_state == phase.state_names[0]);
   CHECK(errors[3].absolute_error == doctest::Approx(1e-3).epsilon(0.05));
+}
+
+TEST_CASE("h refinement splits the intervals above the tolerance and keeps every break") {
+  const transcription::Mesh mesh = transcription::Mesh::fromBreaks({0.0, 0.25, 0.5, 1.0}, 3);
+  std::vector<nlp::IntervalError> errors(3);
+  errors[0].relative_error = 1e-6;  // kept
+  errors[1].relative_error = 2e-3;  // (2)^(1/4) -> at least 2 parts
+  errors[2].relative_error = 1.0;   // (1000)^(1/4) = 5.6 -> capped at 4
+  nlp::MeshRefinementOptions options;
+  const transcription::Mesh refined = nlp::refinedMesh(mesh, errors, options);
+  CHECK(refined.breaks == std::vector<double>{0.0, 0.25, 0.375, 0.5, 0.625, 0.75, 0.875, 1.0});
+  CHECK(refined.degrees == std::vector<int>(7, 3));
+}
+
+TEST_CASE("refinement of the brachistochrone meets its tolerance and the error falls pass by pass") {
+  const auto t = testing::makeTestProblem("brachistochrone");
+  const nlp::OcpResult first = solved(t, 3, 3);
+  nlp::OcpSolveOptions solve;
+  solve.solver.ipopt.set("tol", 1e-12).set("bound_relax_factor", 0.0);
+  nlp::MeshRefinementOptions options;
+  options.tolerance = 1e-6;
+  options.max_passes = 6;
+  const auto dynamics = [&t](const nlp::OcpResult& r) { return nlp::phaseDynamics(t.problem, r, 0); };
+  const nlp::RefinedSolution refined = nlp::refineSolution(t.problem, first, dynamics, solve, options);
+  INFO(refined.stop_reason);
+  REQUIRE(refined.converged());
+  REQUIRE(refined.passes.size() >= 2);
+  for (size_t k = 1; k < refined.passes.size(); ++k) {
+    CHECK(refined.passes[k].intervals > refined.passes[k - 1].intervals);
+    CHECK(refined.passes[k].max_error < refined.passes[k - 1].max_error);
+  }
+  CHECK(nlp::maxRelativeError(refined.errors) <= 1e-6);
+  // The refined solution is closer to the analytic one than the first.
+  const auto error_of = [&t](const nlp::OcpResult& r) {
+    const auto& ph = r.phases[0];
+    return testing::analyticError(t, ph.time, ph.states, ph.control_time, ph.controls, r.objective, ph.tf)
+        .states;
+  };
+  CHECK(error_of(refined.result) < error_of(first) / 10.0);
 }

@@ -67,3 +67,25 @@ def test_the_contact_laws_from_python_reproduce_the_written_forces(solved):
     assert np.all(np.isfinite(physics.state_derivative(x + 0.01, u)))
     with pytest.raises(ValueError, match="the state vector has 3 entries, expected"):
         physics.state_derivative(x[:3], u)
+
+
+def test_mesh_refinement_meets_its_tolerance_and_the_replay_uses_the_refined_mesh(tmp_path):
+    config = SMALL + "refine = true\ntolerance = 0.05\nmax_passes = 4\n"
+    result = crutchgait.solve(config, tmp_path / "refined", progress=False, plots=False, animation=False)
+    assert result.success, result.status
+    mesh = result.metadata["mesh"]
+    refinement = mesh["refinement"]
+    passes = refinement["passes"]
+    assert refinement["stop_reason"] == "tolerance met", passes
+    assert len(passes) >= 2 and passes[0]["intervals"] == 12
+    assert [p["intervals"] for p in passes] == sorted(p["intervals"] for p in passes)
+    assert passes[-1]["max_error"] <= 0.05 < passes[0]["max_error"]
+    assert result.mesh_error["max_relative_error"] == passes[-1]["max_error"]
+    assert result.iterations == sum(p["iterations"] for p in passes)
+    assert mesh["intervals"] == passes[-1]["intervals"] == len(result.mesh_error["intervals"])
+    # The first mesh's breaks (the contact schedule's window edges among them) are all still breaks.
+    first = crutchgait.solve(
+        SMALL + "max_passes = 0\n", tmp_path / "first", progress=False, plots=False, animation=False
+    )
+    assert set(first.metadata["mesh"]["breaks"]) <= set(mesh["breaks"])
+    assert len(result.replay()["intervals"]) == mesh["intervals"]

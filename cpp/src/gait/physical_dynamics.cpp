@@ -59,13 +59,17 @@ nlp::StateDerivative physicalDynamics(const GaitProblem& g, const Eigen::VectorX
   };
 }
 
-std::vector<nlp::IntervalError> meshErrors(const GaitProblem& g, const nlp::OcpResult& result) {
-  const nlp::PhaseSolution& phase = result.phases.at(0);
+nlp::IntervalErrorOptions meshErrorOptions(const GaitProblem& g) {
   nlp::IntervalErrorOptions options;
   for (int i = 0; i < 2 * g.layout.nq; ++i) options.states.push_back(g.layout.q + i);
+  return options;
+}
+
+std::vector<nlp::IntervalError> meshErrors(const GaitProblem& g, const nlp::OcpResult& result) {
+  const nlp::PhaseSolution& phase = result.phases.at(0);
   const auto dynamics =
       physicalDynamics(g, phase.states.row(0).transpose(), phase.controls.row(0).transpose());
-  return nlp::intervalErrors(phase, dynamics, options);
+  return nlp::intervalErrors(phase, dynamics, meshErrorOptions(g));
 }
 
 }  // namespace crutchgait::gait

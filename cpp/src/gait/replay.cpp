@@ -2,7 +2,10 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <limits>
+#include <nlohmann/json.hpp>
+#include <optional>
 
 #include "crutchgait/gait/physical_dynamics.hpp"
 #include "crutchgait/io/nlp_iterate_file.hpp"
@@ -46,6 +49,25 @@ struct ControlPolynomials {
   }
 };
 
+/// The mesh a result.json records (results written before it did: none, the configured one applies).
+std::optional<transcription::Mesh> resultMesh(const fs::path& result_json) {
+  std::ifstream in(result_json);
+  const nlohmann::json doc = nlohmann::json::parse(in, nullptr, false);
+  if (doc.is_discarded())
+    throw UserError(result_json.string(), "", "", "a result.json written by a solve (it is not JSON)");
+  if (!doc.contains("mesh") || doc["mesh"].is_null()) return std::nullopt;
+  transcription::Mesh mesh;
+  try {
+    mesh.breaks = doc["mesh"].at("breaks").get<std::vector<double>>();
+    mesh.degrees = doc["mesh"].at("degrees").get<std::vector<int>>();
+    mesh.validate("result.json mesh");
+  } catch (const std::exception& e) {
+    throw UserError(result_json.string(), "mesh", "",
+                    std::string("breaks and degrees of a mesh (") + e.what() + ")");
+  }
+  return mesh;
+}
+
 }  // namespace
 
 SolvedCycle loadSolvedCycle(const std::string& folder_text) {
@@ -53,6 +75,8 @@ SolvedCycle loadSolvedCycle(const std::string& folder_text) {
   const gait::GaitConfig config = run::readConfigFile(requireFile(folder, "config.toml").string());
   const nlp::NlpIterate iterate = io::readNlpIterateFile(requireFile(folder, io::kNlpIterateFile).string());
   SolvedCycle c{buildGaitProblem(config, folder.string()), {}};
+  if (std::optional<transcription::Mesh> mesh = resultMesh(requireFile(folder, "result.json")))
+    c.problem->mesh = std::move(*mesh);  // a refined mesh is not the configured one
   transcription::TranscriptionOptions options;
   options.scaling = c.problem->scaling;
   transcription::Transcription tr(c.problem->ocp, {c.problem->mesh}, c.problem->guess, options);

@@ -203,14 +203,48 @@ std::string stallText() {
   return s.str();
 }
 
-/// The mesh error of a stage's solution, or a warning saying why there is none.
-void estimateMeshError(const GaitProblem& problem, const nlp::OcpResult& ocp, GaitResult& result) {
-  if (!ocp.success || ocp.phases.empty()) return;  // an unconverged iterate may not even integrate
+/// Refinement options and the compared states (q and q') of a gait problem.
+nlp::MeshRefinementOptions refinementOptionsOf(const GaitConfig& config) {
+  nlp::MeshRefinementOptions o;
+  o.tolerance = config.mesh.tolerance;
+  o.max_passes = config.mesh.max_passes;
+  o.max_intervals = config.mesh.max_intervals;
+  return o;
+}
+
+/// A stage's mesh error estimate and, with refinement, its passes.
+struct MeshEstimate {
+  std::vector<nlp::IntervalError> errors;
+  std::vector<nlp::MeshPass> passes;
+  std::string stop_reason, warning;
+};
+
+/// The mesh error of a converged stage (refining the mesh first when `refine`); a warning says why there
+/// is none. Refinement replaces `ocp` by its last converged pass.
+MeshEstimate estimateMeshError(const GaitProblem& problem, bool refine, const nlp::OcpSolveOptions& solve,
+                               nlp::OcpResult& ocp) {
+  MeshEstimate out;
+  if (!ocp.success || ocp.phases.empty()) return out;  // an unconverged iterate may not even integrate
   try {
-    result.mesh_errors = meshErrors(problem, ocp);
+    if (!refine) {
+      out.errors = meshErrors(problem, ocp);
+      return out;
+    }
+    const auto dynamics = [&problem](const nlp::OcpResult& r) {
+      const nlp::PhaseSolution& p = r.phases.at(0);
+      return physicalDynamics(problem, p.states.row(0).transpose(), p.controls.row(0).transpose());
+    };
+    nlp::RefinedSolution refined =
+        nlp::refineSolution(problem.ocp, std::move(ocp), dynamics, solve, refinementOptionsOf(problem.config),
+                            meshErrorOptions(problem));
+    ocp = std::move(refined.result);
+    out.errors = std::move(refined.errors);
+    out.passes = std::move(refined.passes);
+    out.stop_reason = refined.stop_reason;
   } catch (const std::exception& e) {
-    result.warnings.push_back(std::string("no mesh error estimate: ") + e.what());
+    out.warning = std::string("no mesh error estimate: ") + e.what();
   }
+  return out;
 }
 
 /// Solves `config` once, within `stage.iteration_limit` iterations; from `warm_start` when given (a
@@ -230,12 +264,26 @@ StageRun runStage(const GaitConfig& config, SolveStage stage,
   solve.solver.stop_file = options.stop_file;
   solve.solver.on_iteration = stallWatch(options, watch_stall, run.stalled);
   solve.warm_start = warm_start ? warm_start : problem->warm_start;
-  const nlp::OcpResult ocp = nlp::solveOcp(problem->ocp, {problem->mesh}, problem->guess, solve);
+  nlp::OcpResult ocp = nlp::solveOcp(problem->ocp, {problem->mesh}, problem->guess, solve);
   run.result = gaitResultFrom(*problem, ocp);
-  if (final) estimateMeshError(*problem, ocp, run.result);
+  if (final) {
+    solve.solver.on_iteration = options.on_iteration;                // no stall rule in refinement passes
+    const bool refine = config.mesh.refine && run.result.success();  // refine physical optima only
+    MeshEstimate estimate = estimateMeshError(*problem, refine, solve, ocp);
+    if (estimate.passes.size() > 1) run.result = gaitResultFrom(*problem, ocp);  // the last pass's
+    run.result.mesh_errors = std::move(estimate.errors);
+    run.result.mesh_passes = std::move(estimate.passes);
+    run.result.mesh_refinement = std::move(estimate.stop_reason);
+    if (!estimate.warning.empty()) run.result.warnings.push_back(estimate.warning);
+  }
   if (run.stalled) run.result.ocp.status_text = stallText();
   stage.iterations = ocp.iterations;
   stage.seconds = ocp.nlp.timing.total;
+  if (!run.result.mesh_passes.empty()) {  // every refinement pass counts
+    stage.iterations = stage.seconds = 0;
+    for (const nlp::MeshPass& p : run.result.mesh_passes)
+      stage.iterations += p.iterations, stage.seconds += p.seconds;
+  }
   stage.status = run.result.status();
   stage.success = run.result.success();
   stage.warm_start = warm_start ? ocp.warm_start : "";

@@ -369,6 +369,19 @@ const std::vector<Field>& fields() {
         integerField(
             "mesh.degree", [](auto& c) -> auto& { return c.mesh.degree; }, 1, 10,
             "Collocation points per interval (Radau)."),
+        booleanField(
+            "mesh.refine", [](auto& c) -> auto& { return c.mesh.refine; },
+            "After a converged solve, split the intervals whose mesh error exceeds mesh.tolerance and solve "
+            "again, until every interval meets it (docs/gait.md, Mesh refinement)."),
+        numberField(
+            "mesh.tolerance", [](auto& c) -> auto& { return c.mesh.tolerance; }, 1e-12, 1.0, true,
+            "Largest relative mesh error of an interval a refined mesh accepts."),
+        integerField(
+            "mesh.max_passes", [](auto& c) -> auto& { return c.mesh.max_passes; }, 0, 20,
+            "Refined solves after the first, at most."),
+        integerField(
+            "mesh.max_intervals", [](auto& c) -> auto& { return c.mesh.max_intervals; }, 4, 2000,
+            "Intervals a refined mesh may have at most (a pass beyond it is not made)."),
         numberField(
             "objective.effort", [](auto& c) -> auto& { return c.objective.effort; }, 0.0, 1e9, false,
             "Weight of torques^2 (ideal torques) or activations^2 (MTG)."),

@@ -472,6 +472,34 @@ Json meshErrorJson(const GaitResult& r) {
           {"intervals", intervals}};
 }
 
+/// The mesh the result lives on (after refinement, not the configured one) and the refinement's passes.
+Json meshJson(const GaitResult& r) {
+  if (r.ocp.phases.empty()) return nullptr;
+  const transcription::Mesh& mesh = r.ocp.phases[0].mesh;
+  Json breaks = Json::array();
+  for (double b : mesh.breaks) breaks.push_back(number(b));
+  Json passes = Json::array();
+  for (const nlp::MeshPass& p : r.mesh_passes)
+    passes.push_back({{"pass", p.pass},
+                      {"intervals", p.intervals},
+                      {"collocation_points", p.collocation_points},
+                      {"min_degree", p.min_degree},
+                      {"max_degree", p.max_degree},
+                      {"max_error", number(p.max_error)},
+                      {"iterations", p.iterations},
+                      {"solve_time_s", p.seconds},
+                      {"status", p.status}});
+  return {{"intervals", mesh.intervals()},
+          {"collocation_points", mesh.collocationPoints()},
+          {"breaks", breaks},
+          {"degrees", mesh.degrees},
+          {"refinement",
+           {{"enabled", r.config.mesh.refine},
+            {"tolerance", number(r.config.mesh.tolerance)},
+            {"stop_reason", r.mesh_refinement},
+            {"passes", passes}}}};
+}
+
 /// Per coordinate: its bounds and the share of the cycle spent within the margin of each [degrees, %].
 Json jointLimitsJson(const GaitResult& r) {
   Json out = Json::object();
@@ -536,6 +564,7 @@ Json resultDocument(const GaitResult& r, const multibody::Model& model, const st
           {"mean_grf", mean_grf},
           {"physics_checks", physicsChecksJson(r)},
           {"joint_limits", jointLimitsJson(r)},
+          {"mesh", meshJson(r)},
           {"mesh_error", meshErrorJson(r)},
           {"parameters", parameters},
           {"worst_violations", violations},

@@ -67,6 +67,10 @@ struct ContactConfig {
 struct MeshConfig {
   int intervals = 50;
   int degree = 3;
+  bool refine = false;      ///< refine the mesh by its error estimate after a converged solve
+  double tolerance = 1e-2;  ///< largest relative interval error a refined mesh accepts
+  int max_passes = 3;       ///< refined solves after the first
+  int max_intervals = 400;  ///< no pass beyond this many intervals
 };
 
 /// Objective weights of the named terms (all divided by the distance travelled).

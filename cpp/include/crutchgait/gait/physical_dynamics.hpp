@@ -16,6 +16,9 @@ namespace crutchgait::gait {
 nlp::StateDerivative physicalDynamics(const GaitProblem& problem, const Eigen::VectorXd& x0,
                                       const Eigen::VectorXd& u0);
 
+/// What the mesh error compares: q and q' (the other states integrate their controls exactly).
+nlp::IntervalErrorOptions meshErrorOptions(const GaitProblem& problem);
+
 /// The mesh error of a solved cycle: every interval integrated with physicalDynamics from its initial state
 /// under its control polynomials, compared with the collocation states (q and q').
 std::vector<nlp::IntervalError> meshErrors(const GaitProblem& problem, const nlp::OcpResult& result);

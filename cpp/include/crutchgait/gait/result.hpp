@@ -14,6 +14,7 @@
 #include "crutchgait/gait/physics_check.hpp"
 #include "crutchgait/multibody/model.hpp"
 #include "crutchgait/nlp/interval_error.hpp"
+#include "crutchgait/nlp/mesh_refinement.hpp"
 #include "crutchgait/nlp/ocp_solver.hpp"
 
 namespace crutchgait::gait {
@@ -74,6 +75,10 @@ struct GaitResult {
   /// Per mesh interval, how far the model's forward dynamics under the solution's controls depart from the
   /// collocation states (physical_dynamics.hpp); empty when not estimated (an intermediate stage).
   std::vector<nlp::IntervalError> mesh_errors;
+  /// With mesh.refine: every solve of the refinement (the first included) and why it stopped; the result
+  /// is the last converged pass's, on its mesh (ocp.phases[0].mesh).
+  std::vector<nlp::MeshPass> mesh_passes;
+  std::string mesh_refinement;
   /// Every solve the run made (the direct solve, and a continuation's stages); the result is the last
   /// stage's when it is a success, the direct solve's otherwise. Empty for a result built from an OCP
   /// result alone (gaitResultFrom).
