@@ -91,7 +91,7 @@ TEST_CASE("each kind of mistake gives its exact error") {
        "'guess', 'mesh', 'model', 'objective', 'output', 'solver', 'weight_bearing'"},
       {"[mesh]\nintervalls = 40\n",
        "run.toml: mesh.intervalls: unknown key (did you mean 'mesh.intervals'?); valid keys here: 'degree', "
-       "'intervals'"},
+       "'intervals', 'max_intervals', 'max_passes', 'refine', 'tolerance'"},
       {"[objective]\nzzz = 1.0\n",
        "run.toml: objective.zzz: unknown key; valid keys here: 'accelerations', 'effort', 'foot_slip', "
        "'grf_rate', 'jerk', 'joint_power', 'residuals'"},
