@@ -1,12 +1,9 @@
 #include "crutchgait/gait/gait_physics.hpp"
 
-#include <filesystem>
 #include <stdexcept>
 
 #include "crutchgait/gait/physical_dynamics.hpp"
 #include "crutchgait/multibody/kinematics.hpp"
-#include "crutchgait/run/config_file.hpp"
-#include "crutchgait/user_error.hpp"
 
 namespace crutchgait::gait {
 
@@ -27,13 +24,6 @@ std::vector<std::string> namesOf(const std::vector<ocp::VariableSpec>& specs) {
 }  // namespace
 
 GaitPhysics::GaitPhysics(std::unique_ptr<GaitProblem> problem) : problem_(std::move(problem)) {}
-
-GaitPhysics GaitPhysics::ofFolder(const std::string& folder) {
-  const std::filesystem::path config = std::filesystem::path(folder) / "config.toml";
-  if (!std::filesystem::is_regular_file(config))
-    throw UserError(folder, "", "config.toml", "a result folder holding config.toml (written by a solve)");
-  return GaitPhysics(buildGaitProblem(run::readConfigFile(config.string()), folder));
-}
 
 std::vector<std::string> GaitPhysics::stateNames() const {
   return namesOf(problem_->ocp.phase(0).states());

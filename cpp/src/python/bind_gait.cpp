@@ -14,6 +14,7 @@
 #include "crutchgait/gait/replay.hpp"
 #include "crutchgait/run/config_file.hpp"
 #include "crutchgait/run/gait_run.hpp"
+#include "crutchgait/run/solved_folder.hpp"
 #include "crutchgait/user_error.hpp"
 
 namespace py = pybind11;
@@ -128,7 +129,7 @@ py::dict replayFolder(const std::string& folder) {
   gait::CycleReplay r;
   {
     py::gil_scoped_release release;
-    const gait::SolvedCycle cycle = gait::loadSolvedCycle(folder);
+    const run::SolvedCycle cycle = run::loadSolvedCycle(folder);
     r = gait::replayCycle(*cycle.problem, cycle.result);
   }
   py::dict drift, departure;
@@ -155,7 +156,7 @@ void bindGaitPhysics(py::module_& m) {
       m, "GaitPhysics",
       "The physics of a gait problem at any state: the contact laws' forces and the "
       "state derivative with forward dynamics under them (gait::GaitPhysics).")
-      .def_static("of_folder", &gait::GaitPhysics::ofFolder, py::arg("folder"),
+      .def_static("of_folder", &run::gaitPhysicsOfFolder, py::arg("folder"),
                   "The problem of a result folder's config.toml.")
       .def_static(
           "of_config",

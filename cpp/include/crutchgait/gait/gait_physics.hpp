@@ -16,8 +16,6 @@ namespace crutchgait::gait {
 class GaitPhysics {
  public:
   explicit GaitPhysics(std::unique_ptr<GaitProblem> problem);
-  /// The problem of a result folder's configuration (its `config.toml`).
-  static GaitPhysics ofFolder(const std::string& folder);
 
   const GaitProblem& problem() const { return *problem_; }
   std::vector<std::string> stateNames() const;

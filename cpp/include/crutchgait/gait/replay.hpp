@@ -16,17 +16,6 @@
 
 namespace crutchgait::gait {
 
-/// A result folder's solution on its own problem: the configuration rebuilt from `config.toml`, the NLP
-/// iterate of `nlp_iterate.csv` as the solution (evaluated, not solved again).
-struct SolvedCycle {
-  std::unique_ptr<GaitProblem> problem;
-  nlp::OcpResult result;
-};
-
-/// Throws UserError naming the folder when it lacks its configuration or iterate, or when the iterate does
-/// not belong to the configuration's problem.
-SolvedCycle loadSolvedCycle(const std::string& folder);
-
 struct CycleReplay {
   Eigen::VectorXd time;                  ///< the state nodes [s]
   std::vector<std::string> coordinates;  ///< model coordinate names
