@@ -20,48 +20,30 @@ if(CRUTCHGAIT_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-find_package(PkgConfig REQUIRED)
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
-find_package(tomlplusplus 3 REQUIRED)
+include(GNUInstallDirs)
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)  # (its cmeel-cppad has CppAD)
+include(crutchgaitDependencies)  # Eigen, Ipopt, toml++, CppAD, SuiteSparse: shared with the installed package
 find_package(nlohmann_json 3 REQUIRED)
-find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
-
-# CppAD comes from the PyPI package cmeel-cppad, whose prefix lives next to the installed `cmeel` package
-# (inside pip's isolated build environment when built by pip). Most of it is headers; its graph
-# representation (used to translate tapes into compiled_tape's instructions) is in the shared cppad_lib.
-if(NOT CPPAD_INCLUDE_DIR)
-  execute_process(
-    COMMAND "${Python_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/scripts/find_cppad.py"
-    OUTPUT_VARIABLE CPPAD_INCLUDE_DIR OUTPUT_STRIP_TRAILING_WHITESPACE
-    RESULT_VARIABLE _cppad_found)
-  if(NOT _cppad_found EQUAL 0)
-    message(FATAL_ERROR "CppAD headers not found: install the PyPI package cmeel-cppad "
-                        "(pip install cmeel-cppad) or pass -DCPPAD_INCLUDE_DIR=<dir containing cppad/>")
-  endif()
-endif()
-message(STATUS "CppAD headers: ${CPPAD_INCLUDE_DIR}")
-find_library(CPPAD_LIB cppad_lib HINTS ${CPPAD_INCLUDE_DIR}/../lib NO_DEFAULT_PATH REQUIRED)
 
 file(GLOB_RECURSE CRUTCHGAIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/src/*.cpp)
 list(FILTER CRUTCHGAIT_SOURCES EXCLUDE REGEX "/cpp/src/(python|cli)/")
 add_library(crutchgait_core STATIC ${CRUTCHGAIT_SOURCES})
-target_include_directories(crutchgait_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpp/include)
-target_include_directories(crutchgait_core SYSTEM PUBLIC ${CPPAD_INCLUDE_DIR})
-target_compile_definitions(crutchgait_core PUBLIC CRUTCHGAIT_VERSION="${PROJECT_VERSION}"
-                           CRUTCHGAIT_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
-# Ipopt headers stay private: only cpp/src/nlp includes them.
+add_library(crutchgait::crutchgait ALIAS crutchgait_core)
+set_target_properties(crutchgait_core PROPERTIES EXPORT_NAME crutchgait)
+target_include_directories(crutchgait_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/cpp/include>
+                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# The version and the source tree's models/ for the programs built here (CLI, Python module, tests); the
+# installed library has them compiled in.
+target_compile_definitions(
+  crutchgait_core PUBLIC $<BUILD_INTERFACE:CRUTCHGAIT_VERSION="${PROJECT_VERSION}">
+                         $<BUILD_INTERFACE:CRUTCHGAIT_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models">)
 target_compile_definitions(crutchgait_core PRIVATE HAVE_CSTDDEF)
-target_link_libraries(crutchgait_core PUBLIC Eigen3::Eigen ${CPPAD_LIB} PRIVATE PkgConfig::IPOPT)
-target_link_libraries(crutchgait_core PUBLIC tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
-# SuiteSparseQR and CHOLMOD, which it builds on (the active-set diagnosis, nlp/active_set_diagnosis.hpp):
-# Debian's libsuitesparse-dev puts the headers in include/suitesparse and installs no CMake package.
-find_path(SUITESPARSE_INCLUDE_DIR SuiteSparseQR.hpp PATH_SUFFIXES suitesparse REQUIRED)
-find_library(SPQR_LIB spqr REQUIRED)
-find_library(CHOLMOD_LIB cholmod REQUIRED)
-find_library(SUITESPARSECONFIG_LIB suitesparseconfig REQUIRED)
-target_include_directories(crutchgait_core SYSTEM PRIVATE ${SUITESPARSE_INCLUDE_DIR})
-target_link_libraries(crutchgait_core PRIVATE ${SPQR_LIB} ${CHOLMOD_LIB} ${SUITESPARSECONFIG_LIB})
+# The public headers include Eigen and CppAD only; Ipopt (only cpp/src/nlp includes it), toml++, SuiteSparse
+# and nlohmann_json (header-only, so not part of the installed package's requirements) stay private.
+target_link_libraries(crutchgait_core PUBLIC Eigen3::Eigen crutchgait::cppad)
+target_link_libraries(crutchgait_core PRIVATE PkgConfig::IPOPT tomlplusplus::tomlplusplus crutchgait::suitesparse
+                                              $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 
 add_executable(crutchgait-solve ${CMAKE_CURRENT_SOURCE_DIR}/cpp/src/cli/main.cpp)
 target_link_libraries(crutchgait-solve PRIVATE crutchgait_core)
@@ -81,16 +63,21 @@ if(SKBUILD)
   # Installed binaries find cppad_lib in the cmeel-cppad package installed next to them (a runtime
   # dependency; site-packages in a venv or ~/.local, dist-packages for Debian's system Python), and where
   # they were linked against it (the same package when built without build isolation).
-  get_filename_component(_cppad_lib_dir ${CPPAD_LIB} DIRECTORY)
+  get_filename_component(_cppad_lib_dir ${CRUTCHGAIT_CPPAD_LIB} DIRECTORY)
   set(_py_lib "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}")
   set_target_properties(_core PROPERTIES INSTALL_RPATH "$ORIGIN/../cmeel.prefix/lib;${_cppad_lib_dir}")
   set_target_properties(
     crutchgait-solve
     PROPERTIES INSTALL_RPATH "$ORIGIN/../${_py_lib}/site-packages/cmeel.prefix/lib;$ORIGIN/../${_py_lib}/dist-packages/cmeel.prefix/lib;${_cppad_lib_dir}")
-  install(TARGETS _core LIBRARY DESTINATION crutchgait)
-  install(TARGETS crutchgait-solve RUNTIME DESTINATION ${SKBUILD_SCRIPTS_DIR})
-  install(DIRECTORY models/ DESTINATION crutchgait/models)
+  install(TARGETS _core LIBRARY DESTINATION crutchgait COMPONENT python)
+  install(TARGETS crutchgait-solve RUNTIME DESTINATION ${SKBUILD_SCRIPTS_DIR} COMPONENT python)
+  install(DIRECTORY models/ DESTINATION crutchgait/models COMPONENT python)
 endif()
+
+# The C++ package (headers, static library, CMake package): `cmake --install <build> --component
+# development`, or plain `cmake --install <build>` outside pip. The wheel leaves it out (pyproject.toml
+# installs the python component only).
+include(cmake/crutchgaitInstall.cmake)
 
 if(CRUTCHGAIT_BUILD_TESTS)
   # Test fixtures (random models, analytic optimal control problems, a synthetic result): built for the tests
@@ -118,9 +105,19 @@ if(CRUTCHGAIT_BUILD_TESTS)
     get_filename_component(test_name ${test_source} NAME_WE)
     add_executable(${test_name} ${test_source} $<TARGET_OBJECTS:crutchgait_doctest_main>)
     target_include_directories(${test_name} PRIVATE ${DOCTEST_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/tests/cpp)
-    target_link_libraries(${test_name} PRIVATE crutchgait_test_support)
+    target_link_libraries(${test_name} PRIVATE crutchgait_test_support nlohmann_json::nlohmann_json)
     add_test(NAME ${test_name} COMMAND ${test_name})
   endforeach()
+  # The installed C++ package used from a project of its own (examples/cpp). A sanitized library needs the
+  # sanitizers in the program that links it.
+  set(_example_flags "")
+  if(CRUTCHGAIT_SANITIZE)
+    set(_example_flags "-fsanitize=address,undefined")
+  endif()
+  add_test(NAME test_installed_package
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DEXAMPLE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/examples/cpp
+                   -DWORK_DIR=${CMAKE_BINARY_DIR}/installed_package_test -DGENERATOR=${CMAKE_GENERATOR}
+                   "-DEXAMPLE_FLAGS=${_example_flags}" -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/install/test_installed_package.cmake)
 endif()
 
 # C++ benchmark programs (run by the benchmark scripts, not by ctest). Those that use the test fixtures
@@ -144,7 +141,7 @@ if(CRUTCHGAIT_BUILD_BENCHMARKS)
   endforeach()
   # The NLP exporter for benchmarks/bench_casadi_gait.py (CppAD's JSON writer is in cppad_lib too).
   add_executable(crutchgait-nlp-export ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/nlp_export.cpp)
-  target_link_libraries(crutchgait-nlp-export PRIVATE crutchgait_core)
+  target_link_libraries(crutchgait-nlp-export PRIVATE crutchgait_core nlohmann_json::nlohmann_json)
 endif()
 
 # Teaching examples (short programs; the tests run them).

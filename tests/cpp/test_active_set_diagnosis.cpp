@@ -24,6 +24,7 @@ constexpr double kControlLimit = 50.0;
 ocp::Problem restToRest() {
   ocp::Problem p;
   ocp::Phase& ph = p.addPhase("main");
+  ph.setFinalTime(ocp::Bounds::fixed(1.0));
   ph.addState("x", {-10, 10});
   ph.addState("v", {-10, 10});
   ph.addControl("u", {-kControlLimit, kControlLimit});

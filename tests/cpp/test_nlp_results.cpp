@@ -39,6 +39,7 @@ testing::TestProblem infeasibleProblem() {
   auto t = testing::makeTestProblem("min_energy");
   ocp::Problem p;
   ocp::Phase& ph = p.addPhase("main");
+  ph.setFinalTime(ocp::Bounds::fixed(1.0));
   ph.addState("x", {-10, 10}, ocp::Bounds::fixed(0), ocp::Bounds::fixed(1));
   ph.addState("v", {-0.1, 0.1}, ocp::Bounds::fixed(0), ocp::Bounds::fixed(0));
   ph.addControl("u", {-50, 50});

@@ -169,7 +169,7 @@ void addNodeFunction(GaitProblem& g, ocp::Phase& phase) {
     NodeContext node;
     evaluateNode(*gp, in, node);
     for (const PathConstraintGroup& group : gp->path_groups) {
-      OutputSlice rows(out.path, group.first, static_cast<int>(group.rows.size()));
+      OutputSlice rows = out.path.segment(group.first, static_cast<int>(group.rows.size()));
       group.evaluate(node, rows);
     }
     for (size_t k = 0; k < gp->objective_terms.size(); ++k)

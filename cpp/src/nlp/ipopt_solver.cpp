@@ -378,6 +378,16 @@ IpoptOptions warmStartOptions() {
   return o;
 }
 
+IpoptOptions accurateToleranceOptions() {
+  IpoptOptions o;
+  o.set("tol", 1e-12);
+  o.set("constr_viol_tol", 1e-12);
+  o.set("dual_inf_tol", 1e-10);
+  o.set("compl_inf_tol", 1e-12);
+  o.set("acceptable_iter", 0);  // never stop at a merely acceptable point
+  return o;
+}
+
 void checkLinearSolverAvailable(const std::string& linear_solver) {
   const std::string name = lower(linear_solver);
   if (name == "mumps") return;

@@ -148,6 +148,7 @@ struct Transcription::Impl {
 
   void layout(std::vector<Mesh> meshes);
   void buildBounds();
+  void warnAboutDefinition();
   void buildGuess(const ocp::Guess& guess);
   void recordTapes();
   void buildAssemblies();
@@ -345,8 +346,38 @@ void Transcription::Impl::buildBounds() {
   }
 }
 
+/// Definitions that solve but rarely mean what their author wanted: said in `warnings`, not errors.
+void Transcription::Impl::warnAboutDefinition() {
+  bool has_objective = nm > 0;
+  for (const PhaseData& ph : phases) {
+    const ocp::Phase& spec = *ph.spec;
+    has_objective = has_objective || ph.nq > 0;
+    if (!spec.finalTimeStated())
+      warnings.push_back("phase '" + spec.name() +
+                         "': final time not set, so fixed at tf = 1 (call setFinalTime with fixed or free "
+                         "bounds)");
+    for (int c = 0; c < ph.nu; ++c) {
+      bool bounded = false;
+      for (int j = 0; j < ph.M && !bounded; ++j)
+        bounded = std::isfinite(x_lower[ph.controlVar(j, c)]) || std::isfinite(x_upper[ph.controlVar(j, c)]);
+      if (!bounded)
+        warnings.push_back("phase '" + spec.name() + "': control '" + spec.controls()[c].name +
+                           "' has no finite bound at any node (Ipopt may diverge unless the objective or "
+                           "constraints bound it)");
+    }
+  }
+  if (!has_objective)
+    warnings.push_back(
+        "the problem has no objective (no integral or Mayer term): the solve stops at the "
+        "first feasible point");
+}
+
 void Transcription::Impl::buildGuess(const ocp::Guess& guess) {
   x0.setZero(n);
+  if (guess.phases.size() > phases.size())
+    warnings.push_back("guess has " + std::to_string(guess.phases.size()) + " phases for a problem of " +
+                       std::to_string(phases.size()) + ": guess phases " + std::to_string(phases.size()) +
+                       ".." + std::to_string(guess.phases.size() - 1) + " ignored");
   for (int p = 0; p < static_cast<int>(phases.size()); ++p) {
     PhaseData& ph = phases[p];
     const ocp::Phase& spec = *ph.spec;
@@ -441,28 +472,31 @@ void Transcription::Impl::recordTapes() {
       in.tf = z[nx + nu + npp + 1];
       in.data = dyn.segment(1, nd);
       in.t = in.t0 + dyn[0] * (in.tf - in.t0);
-      ocp::NodeOutput<ADScalar> out;
-      out.dynamics = ADVector::Constant(nx, ocp::Phase::nan());
-      out.path = ADVector::Constant(nc, ocp::Phase::nan());
-      out.integrands = ADVector::Constant(nq, ocp::Phase::nan());
-      for (const auto& f : spec.nodeFunctions()) f(in, out);
-      if (out.dynamics.size() != nx || out.path.size() != nc || out.integrands.size() != nq)
-        throw ProblemError("phase '" + spec.name() + "': a node function resized its outputs");
+      ADVector dynamics = ADVector::Constant(nx, ocp::Phase::nan());
+      ADVector path = ADVector::Constant(nc, ocp::Phase::nan());
+      ADVector integrands = ADVector::Constant(nq, ocp::Phase::nan());
+      std::string writer;
+      ocp::NodeOutput<ADScalar> out{
+          {dynamics, "dynamics", &writer}, {path, "path", &writer}, {integrands, "integrands", &writer}};
+      for (const auto& f : spec.nodeFunctions()) {
+        writer = "phase '" + spec.name() + "', " + f.name;
+        f.function(in, out);
+      }
       for (int r = 0; r < nx; ++r)
-        if (isUnset(out.dynamics[r]))
+        if (isUnset(dynamics[r]))
           throw ProblemError("phase '" + spec.name() + "': the dynamics of state '" + spec.states()[r].name +
                              "' were never written (or are NaN)");
       for (int c = 0; c < nc; ++c)
-        if (isUnset(out.path[c]))
+        if (isUnset(path[c]))
           throw ProblemError("phase '" + spec.name() + "': path constraint '" +
                              spec.pathConstraints()[c].name + "' was never written (or is NaN)");
       for (int q = 0; q < nq; ++q)
-        if (isUnset(out.integrands[q]))
+        if (isUnset(integrands[q]))
           throw ProblemError("phase '" + spec.name() + "': integral '" + spec.integrals()[q].name +
                              "' was never written (or is NaN)");
       const ADScalar duration = in.tf - in.t0;
       y.resize(nx + nc + nq);
-      y << duration * out.dynamics, out.path, duration * out.integrands;
+      y << duration * dynamics, path, duration * integrands;
     };
     Eigen::VectorXd zsample(ph.nz());
     gather(ph, 0, x0.data(), zsample.data());
@@ -488,19 +522,24 @@ void Transcription::Impl::recordTapes() {
         in.phases.push_back(pe);
       }
       in.p = e.segment(k, npp);
-      ocp::EndpointOutput<ADScalar> out;
-      out.constraints = ADVector::Constant(nbb, ocp::Phase::nan());
-      out.mayer = ADVector::Constant(nmm, ocp::Phase::nan());
-      for (const auto& f : prob.endpointFunctions()) f(in, out);
+      ADVector constraints = ADVector::Constant(nbb, ocp::Phase::nan());
+      ADVector mayer = ADVector::Constant(nmm, ocp::Phase::nan());
+      std::string writer;
+      ocp::EndpointOutput<ADScalar> out{{constraints, "boundary constraints", &writer},
+                                        {mayer, "Mayer terms", &writer}};
+      for (const auto& f : prob.endpointFunctions()) {
+        writer = f.name;
+        f.function(in, out);
+      }
       for (int i = 0; i < nbb; ++i)
-        if (isUnset(out.constraints[i]))
+        if (isUnset(constraints[i]))
           throw ProblemError("boundary constraint '" + prob.boundaryConstraints()[i].name +
                              "' was never written");
       for (int i = 0; i < nmm; ++i)
-        if (isUnset(out.mayer[i]))
+        if (isUnset(mayer[i]))
           throw ProblemError("Mayer term '" + prob.mayerTerms()[i].name + "' was never written");
       y.resize(nbb + nmm);
-      y << out.constraints, out.mayer;
+      y << constraints, mayer;
     };
     Eigen::VectorXd es(e_index.size());
     gatherEndpoint(x0.data(), es.data());
@@ -709,6 +748,7 @@ Transcription::Transcription(const ocp::Problem& problem, std::vector<Mesh> mesh
   impl_->options = std::move(options);
   impl_->layout(std::move(meshes));
   impl_->buildBounds();
+  impl_->warnAboutDefinition();
   impl_->buildGuess(guess);
   impl_->recordTapes();
   impl_->buildAssemblies();

@@ -36,6 +36,7 @@ TestProblem minEnergy() {
   t.name = "min_energy";
   t.description = "double integrator, rest to rest in unit time, minimum control energy";
   Phase& ph = t.problem.addPhase("main");
+  ph.setFinalTime(Bounds::fixed(1.0));
   ph.addState("x", {-10, 10}, Bounds::fixed(0), Bounds::fixed(1));
   ph.addState("v", {-10, 10}, Bounds::fixed(0), Bounds::fixed(0));
   ph.addControl("u", {-50, 50});
@@ -97,6 +98,7 @@ TestProblem brysonDenham() {
   t.name = "bryson_denham";
   t.description = "Bryson-Denham: double integrator with an active state path constraint x <= 1/9";
   Phase& ph = t.problem.addPhase("main");
+  ph.setFinalTime(Bounds::fixed(1.0));
   ph.addState("x", {-10, 10}, Bounds::fixed(0), Bounds::fixed(0));
   ph.addState("v", {-10, 10}, Bounds::fixed(1), Bounds::fixed(-1));
   ph.addControl("u", {-50, 50});
@@ -177,6 +179,7 @@ TestProblem dataGain() {
   t.name = "data_gain";
   t.description = "double integrator with a time-varying control gain passed as per-node data";
   Phase& ph = t.problem.addPhase("main");
+  ph.setFinalTime(Bounds::fixed(1.0));
   ph.addState("x", {-10, 10}, Bounds::fixed(0), Bounds::fixed(1));
   ph.addState("v", {-10, 10}, Bounds::fixed(0), Bounds::fixed(0));
   ph.addControl("u", {-50, 50});
@@ -218,6 +221,7 @@ TestProblem swing(bool by_path) {
   t.description = by_path ? "rest to rest, a path constraint on the control forced to zero in the second half"
                           : "rest to rest, the control bounds forced to zero in the second half";
   Phase& ph = t.problem.addPhase("main");
+  ph.setFinalTime(Bounds::fixed(1.0));
   ph.addState("x", {-10, 10}, Bounds::fixed(0), Bounds::fixed(1));
   ph.addState("v", {-10, 10}, Bounds::fixed(0), Bounds::fixed(0));
   ph.addControl("u", {-100, 100});

@@ -32,15 +32,6 @@ struct NodeContext {
 };
 
 /// A bounds-checked view of consecutive entries of a node output (one constraint group's rows).
-class OutputSlice {
- public:
-  OutputSlice(VectorAD& target, int first, int count) : target_(target), first_(first), count_(count) {}
-  AD& operator[](int k);
-  int size() const { return count_; }
-
- private:
-  VectorAD& target_;
-  int first_, count_;
-};
+using OutputSlice = ocp::OutputView<AD>;
 
 }  // namespace crutchgait::gait

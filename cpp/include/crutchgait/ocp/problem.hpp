@@ -14,20 +14,12 @@
 #include <vector>
 
 #include "crutchgait/ad/cppad.hpp"
+#include "crutchgait/ocp/output_view.hpp"
+#include "crutchgait/ocp/problem_error.hpp"
 
 namespace crutchgait::ocp {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-
-template <class S>
-using Vector = Eigen::Matrix<S, Eigen::Dynamic, 1>;
-
-/// Raised for an inconsistent problem definition; the message names the entry, the value and what was
-/// expected.
-class ProblemError : public std::invalid_argument {
- public:
-  using std::invalid_argument::invalid_argument;
-};
 
 struct Bounds {
   double lower = -kInfinity;
@@ -67,10 +59,11 @@ struct NodeInput {
 };
 
 /// What per-node functions write: the state derivatives, the path constraints and the integrands, in the
-/// order they were declared. Unwritten entries are detected when the tape is recorded.
+/// order they were declared, through bounds-checked views. Unwritten entries are detected when the tape is
+/// recorded.
 template <class S>
 struct NodeOutput {
-  Vector<S> dynamics, path, integrands;
+  OutputView<S> dynamics, path, integrands;
 };
 
 template <class S>
@@ -89,7 +82,7 @@ struct EndpointInput {
 
 template <class S>
 struct EndpointOutput {
-  Vector<S> constraints, mayer;
+  OutputView<S> constraints, mayer;
 };
 
 /// Where a node sits; passed to the node-data and node-bounds callbacks (they are re-run for every mesh).
@@ -111,6 +104,15 @@ struct NodeBounds {
 
 using NodeFunctionAD = std::function<void(const NodeInput<ADScalar>&, NodeOutput<ADScalar>&)>;
 using EndpointFunctionAD = std::function<void(const EndpointInput<ADScalar>&, EndpointOutput<ADScalar>&)>;
+
+/// A node or endpoint function with what it is called in errors ("path constraint 'c'").
+template <class F>
+struct NamedFunction {
+  std::string name;
+  F function;
+};
+using NamedNodeFunction = NamedFunction<NodeFunctionAD>;
+using NamedEndpointFunction = NamedFunction<EndpointFunctionAD>;
 using NodeDataFunction = std::function<Eigen::VectorXd(const NodeInfo&)>;
 using NodeBoundsFunction = std::function<void(const NodeInfo&, NodeBounds&)>;
 
@@ -124,27 +126,31 @@ class Phase {
                  std::optional<Bounds> final = {});
   /// Declares one entry of the per-node constant data vector (see setNodeData).
   int addData(const std::string& name);
+  /// Time bounds (equal bounds: fixed). Unset, t0 is fixed at 0 and tf at 1 — the transcription warns
+  /// about an unset final time, since a free-time problem left at tf = 1 solves without a word.
   void setInitialTime(Bounds bounds) { initial_time_ = bounds; }
-  void setFinalTime(Bounds bounds) { final_time_ = bounds; }
+  void setFinalTime(Bounds bounds) {
+    final_time_ = bounds;
+    final_time_stated_ = true;
+  }
 
   /// Declares a path constraint / integrand slot to be written by a general node function.
   int declarePathConstraint(const std::string& name, Bounds bounds);
   int declareIntegral(const std::string& name, double weight = 1.0);
 
-  /// xdot = f(in): `f(const NodeInput<S>&, Vector<S>& xdot)` with xdot pre-sized to the states.
+  /// xdot = f(in): `f(const NodeInput<S>&, OutputView<S>& xdot)` (write it `auto& xdot`), xdot sized to
+  /// the states.
   template <class F>
   void setDynamics(F f) {
     dynamics_set_ = true;
-    node_functions_.push_back([f](const NodeInput<ADScalar>& in, NodeOutput<ADScalar>& out) {
-      Vector<ADScalar> xdot = Vector<ADScalar>::Constant(out.dynamics.size(), nan());
-      f(in, xdot);
-      out.dynamics = xdot;
-    });
+    node_functions_.push_back(
+        {"dynamics (setDynamics)",
+         [f](const NodeInput<ADScalar>& in, NodeOutput<ADScalar>& out) { f(in, out.dynamics); }});
   }
 
   /// Implicit dynamics: adds one control "der(<state>)" per state declared so far (the state derivatives,
   /// with `derivative_bounds`), the explicit dynamics xdot = der(x), and the residual path constraints
-  /// `f(const NodeInput<S>&, const Vector<S>& xdot, Vector<S>& residual) = 0`, named `residual_names`.
+  /// `f(const NodeInput<S>&, const Vector<S>& xdot, OutputView<S>& residual) = 0`, named `residual_names`.
   template <class F>
   void setImplicitDynamics(const std::vector<std::string>& residual_names, F f,
                            Bounds derivative_bounds = {}) {
@@ -160,13 +166,13 @@ class Phase {
     const int count = static_cast<int>(residual_names.size());
     dynamics_set_ = true;
     node_functions_.push_back(
-        [f, nx, first_control, first_path, count](const NodeInput<ADScalar>& in, NodeOutput<ADScalar>& out) {
-          const Vector<ADScalar> xdot = in.u.segment(first_control, nx);
-          out.dynamics = xdot;
-          Vector<ADScalar> residual = Vector<ADScalar>::Constant(count, nan());
-          f(in, xdot, residual);
-          out.path.segment(first_path, count) = residual;
-        });
+        {"implicit dynamics (setImplicitDynamics)",
+         [f, nx, first_control, first_path, count](const NodeInput<ADScalar>& in, NodeOutput<ADScalar>& out) {
+           const Vector<ADScalar> xdot = in.u.segment(first_control, nx);
+           out.dynamics = xdot;
+           OutputView<ADScalar> residual = out.path.segment(first_path, count);
+           f(in, xdot, residual);
+         }});
   }
 
   /// One path constraint `lower <= f(in) <= upper`, f returning the scalar.
@@ -174,10 +180,11 @@ class Phase {
   void addPathConstraint(const std::string& name, Bounds bounds, F f) {
     const int index = declarePathConstraint(name, bounds);
     node_functions_.push_back(
-        [f, index](const NodeInput<ADScalar>& in, NodeOutput<ADScalar>& out) { out.path[index] = f(in); });
+        {"path constraint '" + name + "'",
+         [f, index](const NodeInput<ADScalar>& in, NodeOutput<ADScalar>& out) { out.path[index] = f(in); }});
   }
 
-  /// A group of path constraints computed together: `f(const NodeInput<S>&, Vector<S>& c)`.
+  /// A group of path constraints computed together: `f(const NodeInput<S>&, OutputView<S>& c)`.
   template <class F>
   void addPathConstraints(const std::vector<std::string>& names, const std::vector<Bounds>& bounds, F f) {
     if (names.size() != bounds.size())
@@ -187,20 +194,21 @@ class Phase {
     const int first = declarePathConstraint(names[0], bounds[0]);
     for (std::size_t i = 1; i < names.size(); ++i) declarePathConstraint(names[i], bounds[i]);
     const int count = static_cast<int>(names.size());
-    node_functions_.push_back([f, first, count](const NodeInput<ADScalar>& in, NodeOutput<ADScalar>& out) {
-      Vector<ADScalar> c = Vector<ADScalar>::Constant(count, nan());
-      f(in, c);
-      out.path.segment(first, count) = c;
-    });
+    node_functions_.push_back({"path constraints '" + names.front() + "'..'" + names.back() + "'",
+                               [f, first, count](const NodeInput<ADScalar>& in, NodeOutput<ADScalar>& out) {
+                                 OutputView<ADScalar> c = out.path.segment(first, count);
+                                 f(in, c);
+                               }});
   }
 
   /// An integral (Lagrange) objective term: weight * integral of f(in) dt.
   template <class F>
   void addIntegral(const std::string& name, F f, double weight = 1.0) {
     const int index = declareIntegral(name, weight);
-    node_functions_.push_back([f, index](const NodeInput<ADScalar>& in, NodeOutput<ADScalar>& out) {
-      out.integrands[index] = f(in);
-    });
+    node_functions_.push_back(
+        {"integral '" + name + "'", [f, index](const NodeInput<ADScalar>& in, NodeOutput<ADScalar>& out) {
+           out.integrands[index] = f(in);
+         }});
   }
 
   /// A general node function writing any declared slots at once (e.g. one inverse-dynamics call feeding
@@ -209,7 +217,9 @@ class Phase {
   template <class F>
   void addNodeFunction(F f, bool writes_dynamics = false) {
     dynamics_set_ = dynamics_set_ || writes_dynamics;
-    node_functions_.push_back([f](const NodeInput<ADScalar>& in, NodeOutput<ADScalar>& out) { f(in, out); });
+    node_functions_.push_back(
+        {"node function " + std::to_string(node_functions_.size()) + " (addNodeFunction)",
+         [f](const NodeInput<ADScalar>& in, NodeOutput<ADScalar>& out) { f(in, out); }});
   }
 
   /// Per-node constant data (size = number of addData entries), evaluated for every node of every mesh.
@@ -225,7 +235,9 @@ class Phase {
   const std::vector<ObjectiveTermSpec>& integrals() const { return integrals_; }
   Bounds initialTime() const { return initial_time_; }
   Bounds finalTime() const { return final_time_; }
-  const std::vector<NodeFunctionAD>& nodeFunctions() const { return node_functions_; }
+  bool finalTimeStated() const { return final_time_stated_; }
+  /// In the order they were added (counted from 0 in their names).
+  const std::vector<NamedNodeFunction>& nodeFunctions() const { return node_functions_; }
   const NodeDataFunction& nodeData() const { return node_data_; }
   const NodeBoundsFunction& nodeBounds() const { return node_bounds_; }
   bool hasDynamics() const { return dynamics_set_; }
@@ -248,7 +260,8 @@ class Phase {
   std::vector<ObjectiveTermSpec> integrals_;
   Bounds initial_time_ = Bounds::fixed(0.0);
   Bounds final_time_ = Bounds::fixed(1.0);
-  std::vector<NodeFunctionAD> node_functions_;
+  bool final_time_stated_ = false;
+  std::vector<NamedNodeFunction> node_functions_;
   NodeDataFunction node_data_;
   NodeBoundsFunction node_bounds_;
   bool dynamics_set_ = false;
@@ -266,9 +279,10 @@ class Problem {
   void addBoundaryConstraint(const std::string& name, Bounds bounds, F f) {
     const int index = declareBoundaryConstraint(name, bounds);
     endpoint_functions_.push_back(
-        [f, index](const EndpointInput<ADScalar>& in, EndpointOutput<ADScalar>& out) {
-          out.constraints[index] = f(in);
-        });
+        {"boundary constraint '" + name + "'",
+         [f, index](const EndpointInput<ADScalar>& in, EndpointOutput<ADScalar>& out) {
+           out.constraints[index] = f(in);
+         }});
   }
   template <class F>
   void addBoundaryConstraints(const std::vector<std::string>& names, const std::vector<Bounds>& bounds, F f) {
@@ -279,18 +293,19 @@ class Problem {
     for (std::size_t i = 1; i < names.size(); ++i) declareBoundaryConstraint(names[i], bounds[i]);
     const int count = static_cast<int>(names.size());
     endpoint_functions_.push_back(
-        [f, first, count](const EndpointInput<ADScalar>& in, EndpointOutput<ADScalar>& out) {
-          Vector<ADScalar> c = Vector<ADScalar>::Constant(count, Phase::nan());
-          f(in, c);
-          out.constraints.segment(first, count) = c;
-        });
+        {"boundary constraints '" + names.front() + "'..'" + names.back() + "'",
+         [f, first, count](const EndpointInput<ADScalar>& in, EndpointOutput<ADScalar>& out) {
+           OutputView<ADScalar> c = out.constraints.segment(first, count);
+           f(in, c);
+         }});
   }
   /// An endpoint (Mayer) objective term: weight * f(endpoints).
   template <class F>
   void addMayer(const std::string& name, F f, double weight = 1.0) {
     const int index = declareMayer(name, weight);
-    endpoint_functions_.push_back([f, index](const EndpointInput<ADScalar>& in,
-                                             EndpointOutput<ADScalar>& out) { out.mayer[index] = f(in); });
+    endpoint_functions_.push_back({"Mayer term '" + name + "'",
+                                   [f, index](const EndpointInput<ADScalar>& in,
+                                              EndpointOutput<ADScalar>& out) { out.mayer[index] = f(in); }});
   }
   /// Continuity from the end of phase `from` to the start of phase `to`: the named states (all states of
   /// `from`, matched by name in `to`, when empty) and, if `time`, tf(from) = t0(to).
@@ -305,7 +320,7 @@ class Problem {
   const std::vector<ConstraintSpec>& parameters() const { return parameters_; }
   const std::vector<ConstraintSpec>& boundaryConstraints() const { return boundary_; }
   const std::vector<ObjectiveTermSpec>& mayerTerms() const { return mayer_; }
-  const std::vector<EndpointFunctionAD>& endpointFunctions() const { return endpoint_functions_; }
+  const std::vector<NamedEndpointFunction>& endpointFunctions() const { return endpoint_functions_; }
   int parameterIndex(const std::string& name) const;
   void validate() const;
 
@@ -314,7 +329,7 @@ class Problem {
   std::vector<ConstraintSpec> parameters_;  // name + bounds
   std::vector<ConstraintSpec> boundary_;
   std::vector<ObjectiveTermSpec> mayer_;
-  std::vector<EndpointFunctionAD> endpoint_functions_;
+  std::vector<NamedEndpointFunction> endpoint_functions_;
 };
 
 }  // namespace crutchgait::ocp

@@ -25,7 +25,7 @@ class MtgActuation {
   void declareStates(VariableDeclarer& d) const;
   void declareControls(VariableDeclarer& d) const;
   template <class S>
-  void derivatives(const ocp::Vector<S>& x, const ocp::Vector<S>& u, ocp::Vector<S>& xdot) const {
+  void derivatives(const ocp::Vector<S>& x, const ocp::Vector<S>& u, ocp::OutputView<S>& xdot) const {
     xdot.segment(s_.nq(), s_.nq()) = u.segment(0, s_.nq());
     if (!s_.activation_dynamics) return;
     for (int k = 0; k < 2 * s_.na(); ++k)

@@ -21,7 +21,7 @@ class TorqueJerkActuation : public IdealTorqueActuation {
   void declareStates(VariableDeclarer& d) const { declareAccelerationStates(s_, d); }
   void declareControls(VariableDeclarer& d) const;
   template <class S>
-  void derivatives(const ocp::Vector<S>& x, const ocp::Vector<S>& u, ocp::Vector<S>& xdot) const {
+  void derivatives(const ocp::Vector<S>& x, const ocp::Vector<S>& u, ocp::OutputView<S>& xdot) const {
     xdot.segment(s_.nq(), s_.nq()) = x.segment(2 * s_.nq(), s_.nq());
     xdot.segment(2 * s_.nq(), s_.nq()) = u.segment(0, s_.nq());
   }

@@ -20,7 +20,7 @@ class TorqueTauActuation : public IdealTorqueActuation {
   void declareStates(VariableDeclarer& d) const { declareTorqueStates(s_, d); }
   void declareControls(VariableDeclarer& d) const;
   template <class S>
-  void derivatives(const ocp::Vector<S>& /*x*/, const ocp::Vector<S>& u, ocp::Vector<S>& xdot) const {
+  void derivatives(const ocp::Vector<S>& /*x*/, const ocp::Vector<S>& u, ocp::OutputView<S>& xdot) const {
     xdot.segment(s_.nq(), s_.nq()) = u.segment(0, s_.nq());
     xdot.segment(2 * s_.nq(), s_.na()) = u.segment(s_.nq(), s_.na());
   }
