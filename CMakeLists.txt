@@ -41,6 +41,7 @@ target_compile_definitions(
 target_compile_definitions(crutchgait_core PRIVATE HAVE_CSTDDEF)
 # The public headers include Eigen and CppAD only; Ipopt (only cpp/src/nlp includes it), toml++, SuiteSparse
 # and nlohmann_json (header-only, so not part of the installed package's requirements) stay private.
+target_compile_features(crutchgait_core PUBLIC cxx_std_17)
 target_link_libraries(crutchgait_core PUBLIC Eigen3::Eigen crutchgait::cppad)
 target_link_libraries(crutchgait_core PRIVATE PkgConfig::IPOPT tomlplusplus::tomlplusplus crutchgait::suitesparse
                                               $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)

@@ -92,9 +92,10 @@ Swing solveSwing(const mb::Model& model, const bio::MtgPair& pair, bool act_dyn)
     r[0] = xdot[0] - in.x[1];
     r[1] = mb::inverseDynamics<S>(model, data, in.x.head(1), in.x.segment(1, 1), xdot.segment(1, 1))[0] -
            tau_mtg;
-    if (act_dyn)
-      r.tail(2) << xdot[2] - bio::activationRate(act, in.u[0], in.x[2]),
-          xdot[3] - bio::activationRate(act, in.u[1], in.x[3]);
+    if (act_dyn) {
+      r[2] = xdot[2] - bio::activationRate(act, in.u[0], in.x[2]);
+      r[3] = xdot[3] - bio::activationRate(act, in.u[1], in.x[3]);
+    }
   };
   ph.setImplicitDynamics(residuals, dynamics, Bounds{-5000, 5000});  // bounds of the der() controls
   ph.addIntegral("effort", [](const auto& in) { return in.u.head(2).squaredNorm(); }, kEffortWeight);

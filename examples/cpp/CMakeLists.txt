@@ -5,13 +5,11 @@
 cmake_minimum_required(VERSION 3.20)
 project(crutchgait_example LANGUAGES CXX)
 
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-find_package(crutchgait 0.1 REQUIRED)
+find_package(crutchgait 0.1 REQUIRED)  # crutchgait::crutchgait brings C++17 and the include directories
 
 add_executable(min_time_double_integrator min_time_double_integrator.cpp)
 target_link_libraries(min_time_double_integrator PRIVATE crutchgait::crutchgait)

@@ -45,7 +45,7 @@ int main() {
   const double state_error = std::max(std::abs(mid[0] - 0.875), std::abs(mid[1] - 0.5));
   std::printf("tf = %.12f (exact 2, error %.1e); state error at t = 1.5: %.1e\n", s.tf, tf_error,
               state_error);
-  const bool ok = r.success && tf_error < 1e-8 && state_error < 1e-7;
+  const bool ok = r.success && tf_error < 1e-10 && state_error < 1e-10;
   std::printf("%s\n", ok ? "matches the known answer" : "DIFFERS from the known answer");
   return ok ? 0 : 1;
 }

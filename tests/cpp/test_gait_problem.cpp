@@ -102,7 +102,7 @@ TEST_CASE("a built problem cannot be copied or moved: its node functions hold it
 
 TEST_CASE("a path-constraint group writes only its own rows") {
   gait::VectorAD rows = gait::VectorAD::Zero(5);
-  gait::OutputSlice slice(rows, 2, 2);
+  const gait::OutputSlice slice = gait::OutputSlice(rows, "path", nullptr).segment(2, 2);
   slice[1] = gait::AD(3.0);
   CHECK(CppAD::Value(rows[3]) == 3.0);
   CHECK_THROWS_AS(slice[2], std::logic_error);

@@ -385,6 +385,9 @@ IpoptOptions accurateToleranceOptions() {
   o.set("dual_inf_tol", 1e-10);
   o.set("compl_inf_tol", 1e-12);
   o.set("acceptable_iter", 0);  // never stop at a merely acceptable point
+  // Ipopt relaxes every bound by 1e-8 (relative) by default, which moves an optimum on an active bound by
+  // as much: a bang-bang control at |u| = 1 + 1e-8 ends a minimum-time problem 1e-8 early.
+  o.set("bound_relax_factor", 0.0);
   return o;
 }
 

@@ -139,8 +139,8 @@ IpoptOptions warmStartOptions();
 
 /// Tolerances for a solution accurate to the discretization: Ipopt's defaults (tol 1e-8, constr_viol_tol
 /// 1e-4, acceptable_* after 15 iterations) stop with the objective off by 1e-9 to 3e-7 on textbook problems,
-/// which hides the convergence of the collocation below that; this preset asks for 1e-12 and no early
-/// "acceptable" stop. Start from it and set further options on top.
+/// which hides the convergence of the collocation below that; this preset asks for 1e-12, no early
+/// "acceptable" stop and unrelaxed bounds. Start from it and set further options on top.
 IpoptOptions accurateToleranceOptions();
 
 /// Throws crutchgait::UserError (key = the option's name) when Ipopt rejects an option or its value, and
