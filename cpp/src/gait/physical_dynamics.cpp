@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "crutchgait/multibody/mass_matrix.hpp"
+#include "crutchgait/ocp/node_evaluation.hpp"
 #include "crutchgait/transcription/value_tape.hpp"
 
 namespace crutchgait::gait {
@@ -22,13 +23,7 @@ VectorAD unbalancedForces(const GaitProblem& g, const ocp::NodeInput<AD>& in, No
 
 /// The state derivatives of the problem's own dynamics (integrators of the controls), as declared.
 VectorAD declaredDerivatives(const GaitProblem& g, const ocp::NodeInput<AD>& in) {
-  const ocp::Phase& phase = g.ocp.phase(0);
-  ocp::NodeOutput<AD> out;
-  out.dynamics = VectorAD::Constant(g.layout.states, ocp::Phase::nan());
-  out.path = VectorAD::Constant(static_cast<int>(phase.pathConstraints().size()), ocp::Phase::nan());
-  out.integrands = VectorAD::Constant(static_cast<int>(phase.integrals().size()), ocp::Phase::nan());
-  for (const ocp::NodeFunctionAD& f : phase.nodeFunctions()) f(in, out);
-  return out.dynamics;  // the tape keeps only what these depend on
+  return ocp::evaluateNodeFunctions(g.ocp.phase(0), in).dynamics;  // the tape keeps only what these depend on
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "crutchgait/ocp/node_evaluation.hpp"
 #include "crutchgait/transcription/lgr.hpp"
 #include "crutchgait/transcription/value_tape.hpp"
 
@@ -116,14 +117,7 @@ StateDerivative phaseDynamics(const ocp::Problem& problem, const OcpResult& resu
     in.p = parameters.cast<ADScalar>();
     in.t0 = t0;
     in.tf = tf;
-    ocp::NodeOutput<ADScalar> out;
-    out.dynamics = ocp::Vector<ADScalar>::Constant(nx, ocp::Phase::nan());
-    out.path =
-        ocp::Vector<ADScalar>::Constant(static_cast<int>(phase.pathConstraints().size()), ocp::Phase::nan());
-    out.integrands =
-        ocp::Vector<ADScalar>::Constant(static_cast<int>(phase.integrals().size()), ocp::Phase::nan());
-    for (const ocp::NodeFunctionAD& f : phase.nodeFunctions()) f(in, out);
-    y = out.dynamics;
+    y = ocp::evaluateNodeFunctions(phase, in).dynamics;
   };
   Eigen::VectorXd z(nx + nu + 1);
   z << solution.states.row(0).transpose(),

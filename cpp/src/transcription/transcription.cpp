@@ -6,6 +6,7 @@
 #include <numeric>
 #include <sstream>
 
+#include "crutchgait/ocp/node_evaluation.hpp"
 #include "crutchgait/transcription/lgr.hpp"
 #include "crutchgait/transcription/taped_function.hpp"
 
@@ -472,16 +473,8 @@ void Transcription::Impl::recordTapes() {
       in.tf = z[nx + nu + npp + 1];
       in.data = dyn.segment(1, nd);
       in.t = in.t0 + dyn[0] * (in.tf - in.t0);
-      ADVector dynamics = ADVector::Constant(nx, ocp::Phase::nan());
-      ADVector path = ADVector::Constant(nc, ocp::Phase::nan());
-      ADVector integrands = ADVector::Constant(nq, ocp::Phase::nan());
-      std::string writer;
-      ocp::NodeOutput<ADScalar> out{
-          {dynamics, "dynamics", &writer}, {path, "path", &writer}, {integrands, "integrands", &writer}};
-      for (const auto& f : spec.nodeFunctions()) {
-        writer = "phase '" + spec.name() + "', " + f.name;
-        f.function(in, out);
-      }
+      const ocp::NodeValues v = ocp::evaluateNodeFunctions(spec, in);
+      const ADVector &dynamics = v.dynamics, &path = v.path, &integrands = v.integrands;
       for (int r = 0; r < nx; ++r)
         if (isUnset(dynamics[r]))
           throw ProblemError("phase '" + spec.name() + "': the dynamics of state '" + spec.states()[r].name +
