@@ -44,7 +44,7 @@ def _info(_args) -> int:
     print(
         f"python {platform.python_version()}, numpy {numpy.__version__}, matplotlib {matplotlib.__version__}"
     )
-    print("linear solvers: " + ", ".join(_core.available_linear_solvers()))
+    print(f"ipopt {_core.ipopt_version()}, linear solvers: " + ", ".join(_core.available_linear_solvers()))
     print("reference subjects: " + ", ".join(reference_subjects()))
     folder = models_dir()
     if folder is None:
@@ -68,7 +68,8 @@ def _print_weakness_names(config: Path) -> None:
     summary = load_config(config).summary()  # a bad configuration is a user error before the model is built
     text = config.read_text()
     names = _core.weakness_names(text, str(config), str(config.parent))
-    print(f"\nmuscle groups of {summary.split(',')[0]} ([actuation.weakness] takes either name):")
+    model = summary.split(",")[0]
+    print(f"\nmuscle groups and generators of {model} ([actuation.weakness] takes either name):")
     width = max(len(group) for group, _ in names)
     for group, generator in names:
         print(f'  {group:{width}s}  "{generator}"')
@@ -81,24 +82,22 @@ def _demo(args) -> int:
     return EXIT_OK
 
 
-def _num(value, spec: str) -> str:
-    """A number of result.json in `spec`; null (what NaN and infinities are written as) reads "nan"."""
-    return "nan" if value is None else format(value, spec)
-
-
 def _solve(args) -> int:
     from .postprocess import PostprocessingInterrupted
     from .solve import solve
 
     try:
         result = solve(
-            args.config,
+            Path(args.config),  # a path, whatever characters it holds
             args.output,
             overwrite=args.overwrite,
+            progress=not args.quiet,
             plots=False if args.no_plots else None,
             animation=False if args.no_animation else None,
             on_solved=_print_summary,
             stop_file=args.stop_file,
+            overrides=args.set,
+            progress_every=1 if args.verbose else 10,
         )
     except PostprocessingInterrupted:
         return EXIT_INTERRUPTED  # the summary and the interruption's line are printed
@@ -106,50 +105,16 @@ def _solve(args) -> int:
 
 
 def _print_summary(result) -> None:
-    m = result.metadata
-    if len(result.stages) > 1:
-        print("solves of this run:")
-        for s in result.stages:
-            print(
-                f"  {s['name']} (speed {_num(s['speed'], 'g')} m/s, stride {_num(s['stride'], 'g')} m): "
-                f"{s['iterations']} of {s['iteration_limit']} iterations, {s['status']}"
-            )
-    print(
-        f"status: {result.status} after {m['iterations']} iterations, {_num(m['solve_time_s'], '.1f')} s "
-        f"(NLP evaluation {_num(m['nlp_evaluation_time_s'], '.1f')} s)"
-    )
-    print(
-        f"objective {_num(m['objective'], '.6g')} = "
-        + ", ".join(f"{k} {_num(v, '.4g')}" for k, v in m["objective_terms"].items())
-    )
-    peaks = m.get("peaks", {})
-    if peaks:
-        print(
-            "peak vertical force [body weights]: "
-            + ", ".join(f"{k} {_num(v['vertical_bw'], '.2f')}" for k, v in peaks.items())
-        )
-    checks = result.physics_checks
-    failed = [c for c in checks.values() if not c["passed"]]
-    if checks and not failed:
-        print(f"all {len(checks)} physics checks passed")
-    elif failed:
-        print(f"{len(failed)} of {len(checks)} physics checks failed:")
-        for c in failed:
-            print(
-                f"  {c['name']} = {_num(c['value'], '.3g')} {c['unit']} > {_num(c['limit'], '.3g')} "
-                f"({c['meaning']})"
-            )
-    for warning in m.get("warnings", []):
-        print(f"warning: {warning}")
-    if m.get("not_written"):
-        print("not written: " + ", ".join(m["not_written"]))
-    print(f"result: {result.path}", flush=True)  # seen at once, also through a pipe, before the plots
+    """The summary both CLIs print (run::runSummary), the moment the solve ends, before any plot."""
+    from . import _core
+
+    print(_core.run_summary(str(result.path)), end="", flush=True)  # seen at once, also through a pipe
 
 
 def _check(args) -> int:
     from .solve import check
 
-    config = check(args.config)
+    config = check(Path(args.config), overrides=args.set)
     print(f"OK: {config.summary()}")
     return EXIT_OK
 
@@ -228,6 +193,17 @@ def _folder(text: str) -> str:
     return text
 
 
+def _add_set_option(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="a configuration key over the file's, TOML value (--set solver.max_iterations=50, "
+        "--set 'gait.pattern=\"three-point\"'); repeatable",
+    )
+
+
 class _Parser(argparse.ArgumentParser):
     """argparse with every mistake in one line ("crutchgait animate: error: argument --fps: ..."), exit code
     2, and the usage left to --help."""
@@ -237,7 +213,10 @@ class _Parser(argparse.ArgumentParser):
 
 
 def build_parser() -> argparse.ArgumentParser:
+    from . import __version__
+
     parser = _Parser(prog="crutchgait", description="Predictive simulation of crutch gait.")
+    parser.add_argument("--version", action="version", version=f"crutchgait {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
 
     info = sub.add_parser(
@@ -266,12 +245,19 @@ def build_parser() -> argparse.ArgumentParser:
         help="stop cleanly when this file appears, as Ctrl-C does (default: the configuration's "
         "solver.stop_file)",
     )
+    _add_set_option(solve)
+    loudness = solve.add_mutually_exclusive_group()
+    loudness.add_argument("-q", "--quiet", action="store_true", help="no progress, only the summary")
+    loudness.add_argument(
+        "-v", "--verbose", action="store_true", help="a progress line every iteration (default: every 10)"
+    )
     solve.set_defaults(run=_solve)
     check = sub.add_parser(
         "check",
         help="validate a configuration and every file and option a solve of it uses, without solving",
     )
     check.add_argument("config", help="a configuration file (TOML), or a result folder or its result.json")
+    _add_set_option(check)
     check.set_defaults(run=_check)
 
     diagnose = sub.add_parser(

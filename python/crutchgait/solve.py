@@ -4,7 +4,7 @@ the animation are added (unless the configuration turns them off; `postprocess`)
 from __future__ import annotations
 
 import threading
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from functools import partial
 from pathlib import Path
 
@@ -22,21 +22,23 @@ def _print_at_once(line: str):
     print(line, flush=True)
 
 
-def _is_toml_text(text: str) -> bool:
-    """TOML text rather than a file name: several lines, or one `key = value` line that names no file."""
-    if "\n" in text:
-        return True
-    return "=" in text and Path(text).suffix not in (".toml", ".json") and not Path(text).exists()
+def _is_toml_text(config) -> bool:
+    """TOML text rather than a file name: a str of several lines (a Path, or a str of one line, is always a
+    path, whatever characters it holds)."""
+    return isinstance(config, str) and "\n" in config
 
 
-def _as_config(config) -> Config:
+def _as_config(config, overrides: Sequence[str] = ()) -> Config:
     if isinstance(config, Config):
-        return config
-    text = str(config)
-    if _is_toml_text(text):
-        return parse_config(text)
-    # A past run re-runs exactly from its folder or its result.json: the config.toml written next to them.
-    return load_config(_core.config_file_of(text))
+        cfg = config
+    elif _is_toml_text(config):
+        cfg = parse_config(config)
+    else:
+        # A past run re-runs exactly from its folder or its result.json: the config.toml written next to them.
+        cfg = load_config(_core.config_file_of(str(config)))
+    if not overrides:
+        return cfg
+    return parse_config(_core.config_with_overrides(cfg.to_toml(), list(overrides)), cfg.source)
 
 
 def _base_dir(cfg: Config) -> str:
@@ -45,11 +47,11 @@ def _base_dir(cfg: Config) -> str:
     return str(source.parent) if source.is_file() else "."
 
 
-def check(config) -> Config:
-    """Validate a configuration (as `solve` takes it) and everything a solve of it reads (model, MTG and
-    guess files) and uses (Ipopt options, the linear solver), without solving; a UserError names the file,
-    the key and what was expected."""
-    cfg = _as_config(config)
+def check(config, *, overrides: Sequence[str] = ()) -> Config:
+    """Validate a configuration (as `solve` takes it, `overrides` too) and everything a solve of it reads
+    (model, MTG and guess files) and uses (Ipopt options, the linear solver), without solving; a UserError
+    names the file, the key and what was expected."""
+    cfg = _as_config(config, overrides)
     _core.check_config(cfg.to_toml(), cfg.source, _base_dir(cfg))
     return cfg
 
@@ -64,8 +66,15 @@ def solve(
     animation: bool | None = None,
     on_solved: Callable[[Result], None] | None = None,
     stop_file: str | Path | None = None,
+    overrides: Sequence[str] = (),
+    progress_every: int = 10,
 ) -> Result:
-    """Solve a configuration (a Config, a file path, or TOML text) and return its result.
+    """Solve a configuration (a Config, a file path, or TOML text of several lines) and return its result.
+
+    A Path, or a str of one line, is always a file path (a result folder or its result.json re-runs that
+    result); TOML text is a str of several lines (or `parse_config(text)`). `overrides` are `key=value`
+    settings over the configuration's (TOML values, as `--set` takes them: `"solver.max_iterations=50"`), each
+    checked as a configuration key. With `progress`, a progress line every `progress_every` iterations.
 
     The result folder is `output` (default: the configuration's output.folder), claimed before the solve;
     an existing, non-empty one is never replaced unless `overwrite` (which empties it first; otherwise a
@@ -81,7 +90,7 @@ def solve(
     """
     if output is not None and not str(output):
         raise _core.UserError("output: value '': expected a folder name")
-    cfg = _as_config(config)
+    cfg = _as_config(config, overrides)
     with _SOLVE_LOCK:
         summary = _core.solve_config(
             cfg.to_toml(),
@@ -91,6 +100,7 @@ def solve(
             overwrite,
             progress,
             "" if stop_file is None else str(stop_file),
+            progress_every,
         )
     result = load_result(summary["folder"])
     if on_solved is not None:

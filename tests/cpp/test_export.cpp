@@ -387,6 +387,39 @@ TEST_CASE("OpenSim: a step sequence without a CustomJoint equivalent fails namin
                        ExportError);
 }
 
+TEST_CASE("OpenSim: a CoordinateActuator per given actuator, its optimal force exact; bad actuators fail") {
+  const Model model(exportableSpec(8, 4));
+  const std::string coordinate = model.coordinates()[1].name;
+  const double force = 123.456789012345;
+  const auto document = XmlReader::parse(crutchgait::io::modelToOsim(model, {{coordinate, force}}));
+  const auto actuators = document->one("Model").one("ForceSet").one("objects").all("CoordinateActuator");
+  REQUIRE(actuators.size() == 1);
+  CHECK(actuators[0]->attribute("name") == coordinate + "_actuator");
+  CHECK(actuators[0]->one("coordinate").text == coordinate);
+  CHECK(std::stod(actuators[0]->one("optimal_force").text) == force);
+  CHECK(XmlReader::parse(crutchgait::io::modelToOsim(model))
+            ->one("Model")
+            .one("ForceSet")
+            .one("objects")
+            .all("CoordinateActuator")
+            .empty());
+  CHECK_THROWS_WITH_AS((void)crutchgait::io::modelToOsim(model, {{"no_such", 1.0}}),
+                       doctest::Contains("'no_such', which is no coordinate"), std::invalid_argument);
+  CHECK_THROWS_WITH_AS((void)crutchgait::io::modelToOsim(model, {{coordinate, 0.0}}),
+                       doctest::Contains("optimal force 0, expected a positive number"),
+                       std::invalid_argument);
+}
+
+TEST_CASE("OpenSim state paths name the joint that drives the coordinate") {
+  const Model model(exportableSpec(8, 4));
+  for (const JointSpec& joint : model.joints())
+    for (const JointStepSpec& step : joint.steps)
+      if (!step.coordinate.empty())
+        CHECK(crutchgait::io::osimStatePath(model, step.coordinate, "speed") ==
+              "/jointset/" + joint.name + "/" + step.coordinate + "/speed");
+  CHECK_THROWS_AS((void)crutchgait::io::osimStatePath(model, "no_such", "value"), std::invalid_argument);
+}
+
 TEST_CASE("write functions store the document and name an unwritable path") {
   const Model model(exportableSpec(9, 4));
   const std::string path = "/tmp/crutchgait_test_export_" + std::to_string(::getpid());

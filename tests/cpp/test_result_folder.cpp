@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "crutchgait/io/model_file.hpp"
+#include "crutchgait/io/osim_export.hpp"
 #include "crutchgait/multibody.hpp"
 #include "crutchgait/run/config_file.hpp"
 #include "crutchgait/run/result_folder.hpp"
@@ -139,10 +140,26 @@ TEST_CASE("writeResultFolder writes every file, with OpenSim headers and the doc
   const crutchgait::multibody::Model model(r.model);
   const fs::path dir = freshDir("files");
   writeResultFolder(r, dir.string());
-  for (const char* f : {"coordinates.mot", "coordinates.csv", "speeds.sto", "accelerations.sto", "states.sto",
-                        "states.csv", "controls.sto", "controls.csv", "grf.mot", "grf.csv", "torques.sto",
-                        "torques.csv", "external_loads.mot", "external_loads.csv", "external_loads.xml",
-                        "model.osim", "model.toml", "config.toml", "result.json"})
+  for (const char* f : {"coordinates.mot",
+                        "coordinates.csv",
+                        "speeds.sto",
+                        "accelerations.sto",
+                        "states.sto",
+                        "states.csv",
+                        "controls.sto",
+                        "controls.csv",
+                        "grf.mot",
+                        "grf.csv",
+                        "torques.sto",
+                        "torques.csv",
+                        "external_loads.mot",
+                        "external_loads.csv",
+                        "external_loads.xml",
+                        "trajectory.sto",
+                        "model.osim",
+                        "model.toml",
+                        "config.toml",
+                        "result.json"})
     CHECK_MESSAGE(fs::is_regular_file(dir / f), f);
   CHECK_FALSE(fs::exists(dir / "activations.sto"));  // torque-driven: no MTG
 
@@ -188,6 +205,27 @@ TEST_CASE("writeResultFolder writes every file, with OpenSim headers and the doc
     REQUIRE(controls.rows.size() == static_cast<size_t>(phase.control_time.size()));
     CHECK(controls.rows[4][0] == phase.control_time(4));
     CHECK(controls.rows[4][2] == phase.controls(4, 1));
+  }
+
+  SUBCASE("trajectory.sto: a MocoTrajectory of OpenSim state paths and actuator controls") {
+    const Storage st = readStorage(dir / "trajectory.sto");
+    const size_t nq = r.coordinates.names.size(), na = r.joint_torques_actuator.names.size();
+    CHECK(st.header.at("num_states") == std::to_string(2 * nq));
+    CHECK(st.header.at("num_controls") == std::to_string(na));
+    for (const char* key : {"num_multipliers", "num_derivatives", "num_slacks", "num_parameters"})
+      CHECK(st.header.at(key) == "0");
+    CHECK(st.header.at("inDegrees") == "no");
+    REQUIRE(st.columns.size() == 1 + 2 * nq + na);
+    REQUIRE(st.rows.size() == static_cast<size_t>(r.time.size()));
+    const int knee = r.coordinates.column("knee_angle_r");
+    const int value = st.column(crutchgait::io::osimStatePath(model, "knee_angle_r", "value"));
+    const int speed = st.column(crutchgait::io::osimStatePath(model, "knee_angle_r", "speed"));
+    CHECK(value == 1 + knee);
+    CHECK(st.rows[9][value] == r.coordinates.values(9, knee));
+    CHECK(st.rows[9][speed] == r.speeds.values(9, r.speeds.column("knee_angle_r")));
+    const int control = st.column("/forceset/knee_angle_r_actuator");
+    const double torque = r.joint_torques_actuator.values(9, r.joint_torques_actuator.column("knee_angle_r"));
+    CHECK(st.rows[9][control] == doctest::Approx(torque / r.config.actuation.max_torque).epsilon(1e-15));
   }
 
   SUBCASE("grf.mot: OpenSim external-load columns per contact, exact values") {

@@ -77,11 +77,37 @@ def _expected_columns(folder) -> dict[str, dict[str, np.ndarray]]:
         "activations.sto": r.activations,
         "mtg_components.sto": r.mtg_components,
     }
+    expected["trajectory.sto"] = _trajectory_columns(folder, r)
     # The OCP's own variables are not part of the Result object: compare with the plain reader.
     for stem in ("states.sto", "controls.sto"):
         _, columns, data = read_storage(folder / stem)
         expected[stem] = {name: data[:, i] for i, name in enumerate(columns) if i > 0}
     return {file: columns for file, columns in expected.items() if columns}
+
+
+def _actuators(model) -> dict[str, float]:
+    """The exported model's CoordinateActuators: coordinate name -> optimal force."""
+    out = {}
+    for force in model.getForceSet():
+        actuator = osim.CoordinateActuator.safeDownCast(force)
+        if actuator is not None:
+            out[actuator.get_coordinate()] = actuator.getOptimalForce()
+    return out
+
+
+def _trajectory_columns(folder, r) -> dict[str, np.ndarray]:
+    """trajectory.sto as OpenSim names it: each coordinate's state paths (taken from OpenSim's own model),
+    then the actuators' controls, torque / optimal force."""
+    model = osim.Model(str(folder / "model.osim"))
+    model.initSystem()
+    coordinates = model.getCoordinateSet()
+    columns = {}
+    for variable, series in (("value", r.coordinates), ("speed", r.speeds)):
+        for name, values in series.items():
+            columns[f"{coordinates.get(name).getAbsolutePathString()}/{variable}"] = values
+    for name, force in _actuators(model).items():
+        columns[f"/forceset/{name}_actuator"] = (1.0 / force) * r.torques_actuator[name]
+    return columns
 
 
 def _rotational(model) -> set[str]:
@@ -162,6 +188,61 @@ def test_every_storage_file_reads_in_opensim_with_our_labels_and_values(folder):
         assert storage.isInDegrees() == in_degrees
         last = storage.getSize() - 1
         np.testing.assert_array_equal(_row(storage, last), values[last], err_msg=file)
+
+
+def test_exported_model_has_an_actuator_per_actuated_coordinate_with_the_torque_bound(folder):
+    r = crutchgait.load_result(folder)
+    actuators = _actuators(osim.Model(str(folder / "model.osim")))
+    assert list(actuators) == list(r.torques_actuator)  # every coordinate but the pelvis's, in order
+    actuation = r.metadata["config"]["actuation"]
+    if actuation["type"] != "mtg":  # ideal torques, whatever their dynamics
+        assert set(actuators.values()) == {actuation["max_torque"]}
+    else:  # MTG: each pair's larger maximal isometric torque, subject-scaled: differs by joint
+        assert all(force > 0 for force in actuators.values())
+        assert len(set(actuators.values())) > 1
+
+
+def test_trajectory_opens_as_a_moco_trajectory_with_the_states_of_states_sto(folder):
+    trajectory = osim.MocoTrajectory(str(folder / "trajectory.sto"))
+    r = crutchgait.load_result(folder)
+    _, columns, states = read_storage(folder / "states.sto")
+    coordinates = list(r.coordinates)
+    assert trajectory.getNumTimes() == len(states) == len(r.time)
+    np.testing.assert_array_equal(trajectory.getTimeMat(), states[:, 0])
+    names = list(trajectory.getStateNames())
+    assert len(names) == 2 * len(coordinates)
+    assert list(trajectory.getControlNames()) == [f"/forceset/{c}_actuator" for c in r.torques_actuator]
+    assert len(trajectory.getMultiplierNames()) == len(trajectory.getParameterNames()) == 0
+    values = trajectory.getStatesTrajectoryMat()
+    for j, name in enumerate(names):
+        coordinate, variable = name.split("/")[-2:]
+        ours = states[:, columns.index(coordinate if variable == "value" else f"{coordinate}_speed")]
+        np.testing.assert_array_equal(values[:-1, j], ours[:-1], err_msg=name)
+        # The last row is the first one shifted by the stride (docs/results.md), which the periodicity
+        # constraints make the last state node's up to their violation.
+        assert values[-1, j] == pytest.approx(ours[-1], abs=1e-6), name
+
+
+def test_moco_tracking_study_on_the_exported_model_and_trajectory_initialises(folder):
+    path = str(folder / "trajectory.sto")
+    trajectory = osim.MocoTrajectory(path)
+    study = osim.MocoStudy()
+    problem = study.updProblem()
+    problem.setModelProcessor(osim.ModelProcessor(str(folder / "model.osim")))
+    time = trajectory.getTimeMat()
+    problem.setTimeBounds(float(time[0]), float(time[-1]))
+    tracking = osim.MocoStateTrackingGoal("tracking")
+    tracking.setReference(osim.TableProcessor(trajectory.exportToStatesTable()))
+    problem.addGoal(tracking)
+    problem.addGoal(osim.MocoControlGoal("effort", 1e-3))
+    representation = problem.createRep()
+    assert trajectory.isCompatible(representation, False, True)  # same states and controls, by name
+    solver = study.initCasADiSolver()
+    solver.set_num_mesh_intervals(4)
+    guess = solver.createGuess()
+    assert guess.getNumStates() == trajectory.getNumStates()
+    assert list(guess.getControlNames()) == list(trajectory.getControlNames())
+    solver.setGuess(trajectory)  # the solver accepts the trajectory as its initial guess
 
 
 def _model_with_external_loads(folder):

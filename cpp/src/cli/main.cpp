@@ -1,8 +1,9 @@
 // crutchgait-solve: the standalone command-line program (no Python needed at run time).
-//   crutchgait-solve CONFIG [-o DIR] [--overwrite] [--stop-file FILE]
+//   crutchgait-solve CONFIG [-o DIR] [--overwrite] [--stop-file FILE] [--set KEY=VALUE]...
+//   [--quiet|--verbose]
 //                                                    solve and write the result folder (CONFIG: a TOML
 //                                                    file, or a result folder or its result.json to re-run)
-//   crutchgait-solve --check CONFIG                  validate only
+//   crutchgait-solve --check CONFIG [--set KEY=VALUE]...   validate only
 //   crutchgait-solve --diagnose RESULT_OR_CONFIG [--derivatives]
 //                                                    why it fails: violations, dependent constraints, bounds
 //   crutchgait-solve --write-reference-models DIR    regenerate the shipped model files
@@ -15,15 +16,17 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "crutchgait/gait/physics_checks.hpp"
 #include "crutchgait/gait/solve.hpp"
 #include "crutchgait/io/reference_models.hpp"
 #include "crutchgait/run/config_file.hpp"
+#include "crutchgait/run/config_overrides.hpp"
 #include "crutchgait/run/diagnosis.hpp"
 #include "crutchgait/run/gait_run.hpp"
+#include "crutchgait/run/run_summary.hpp"
 #include "crutchgait/stop_signals.hpp"
 
 namespace {
@@ -32,12 +35,30 @@ constexpr int kUserError = 2;
 constexpr int kSolverFailure = 3;
 
 const char* kUsage =
-    "usage: crutchgait-solve CONFIG [-o DIR] [--overwrite] [--stop-file FILE]\n"
-    "       crutchgait-solve --check CONFIG\n"
+    "usage: crutchgait-solve CONFIG [-o DIR] [--overwrite] [--stop-file FILE] [--set KEY=VALUE]...\n"
+    "                        [--quiet | --verbose]\n"
+    "       crutchgait-solve --check CONFIG [--set KEY=VALUE]...\n"
     "       crutchgait-solve --diagnose RESULT_OR_CONFIG [--derivatives]\n"
     "       crutchgait-solve --write-reference-models DIR\n"
     "       crutchgait-solve --version\n"
-    "CONFIG: a configuration file (TOML), or a result folder or its result.json (re-runs it)\n";
+    "CONFIG: a configuration file (TOML), or a result folder or its result.json (re-runs it)\n"
+    "--set KEY=VALUE: a configuration key over the file's (TOML value: --set solver.max_iterations=50,\n"
+    "                 --set 'gait.pattern=\"three-point\"'); repeatable\n"
+    "--quiet: no progress, only the summary; --verbose: a progress line every iteration (default: every "
+    "10)\n";
+
+/// A mistake in the arguments: its message, one line (the usage after it where that helps), exit code 2.
+struct ArgumentError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// What the command line says besides the CONFIG: the run's request and the configuration's overrides.
+struct Options {
+  std::string config;
+  crutchgait::run::RunRequest request;
+  std::vector<std::string> overrides;  ///< --set KEY=VALUE
+  bool quiet = false, verbose = false;
+};
 
 int userError(const std::string& message) {
   std::cerr << "crutchgait-solve: " << message << "\n";
@@ -49,32 +70,75 @@ std::string baseDir(const std::string& config_path) {
   return parent.empty() ? "." : parent.string();
 }
 
-void printSummary(const crutchgait::gait::GaitResult& r, const std::string& folder) {
-  if (r.stages.size() > 1)
-    std::cout << "\nsolves of this run:\n" << crutchgait::gait::describeStages(r.stages);
-  std::cout << "\nstatus: " << r.status() << " after " << r.totalIterations() << " iterations, "
-            << r.totalSolveSeconds() << " s (NLP evaluation " << r.ocp.nlp.timing.nlp_evaluation << " s)\n";
-  std::cout << "objective " << r.ocp.objective << " =";
-  for (const auto& t : r.ocp.objective_terms) std::cout << " " << t.name << " " << t.value;
-  std::cout << "\npeak vertical force [body weights]:";
-  for (const auto& c : r.contacts)
-    std::cout << " " << c.name << " " << c.force.col(1).maxCoeff() / r.body_weight_n;
-  std::cout << "\n" << crutchgait::gait::physicsSummary(r.physics_checks);
-  for (const std::string& w : r.warnings) std::cout << "\nwarning: " << w;
-  std::cout << "\nresult: " << folder << "\n";
+/// The configuration file's, with the --set overrides over it (each checked on its own first).
+crutchgait::gait::GaitConfig readConfig(const std::string& path, const std::vector<std::string>& overrides) {
+  const crutchgait::gait::GaitConfig config = crutchgait::run::readConfigFile(path);
+  if (overrides.empty()) return config;
+  return crutchgait::run::parseConfigToml(
+      crutchgait::run::withOverrides(crutchgait::run::configToToml(config), overrides), path);
 }
 
-int solve(const std::string& argument, crutchgait::run::RunRequest request) {
+int solve(Options options) {
   // From before the configuration is read: a stop at any moment is clean.
   const crutchgait::StopOnSignals stop_on_signals;
-  const std::string config_path = crutchgait::run::configFileOf(argument);
-  const crutchgait::gait::GaitConfig config = crutchgait::run::readConfigFile(config_path);
+  const std::string config_path = crutchgait::run::configFileOf(options.config);
+  const crutchgait::gait::GaitConfig config = readConfig(config_path, options.overrides);
+  crutchgait::run::RunRequest& request = options.request;
   request.config_file = config_path;
   request.base_dir = baseDir(config_path);
-  request.progress = &std::cout;
+  request.progress = options.quiet ? nullptr : &std::cout;
+  request.progress_every = options.verbose ? 1 : 10;
   const crutchgait::run::RunOutcome outcome = crutchgait::run::runGait(config, request);
-  printSummary(outcome.result, outcome.folder);
+  std::cout << (options.quiet ? "" : "\n") << crutchgait::run::runSummary(outcome.folder);
   return outcome.result.success() && !outcome.interrupted ? 0 : kSolverFailure;
+}
+
+int check(const Options& options) {
+  const std::string path = crutchgait::run::configFileOf(options.config);
+  const auto config = readConfig(path, options.overrides);
+  crutchgait::run::checkRun(config, path, baseDir(path));
+  std::cout << "OK: " << path << " (" << crutchgait::gait::nameOf(config.gait.pattern) << ", "
+            << crutchgait::gait::nameOf(config.actuation.type) << ", "
+            << crutchgait::gait::nameOf(config.model.dimension) << ")\n";
+  return 0;
+}
+
+/// The value after option `args[i]` (advancing i); a UserError when there is none or it is empty.
+std::string optionValue(const std::vector<std::string>& args, size_t& i, const std::string& what) {
+  if (i + 1 >= args.size()) throw ArgumentError(args[i] + " needs " + what);
+  const std::string& value = args[++i];
+  if (value.empty()) throw ArgumentError(args[i - 1] + ": value '': expected " + what);
+  return value;
+}
+
+/// Parses the arguments of a solve (from args[first]) or, with `checking`, of --check.
+Options parseOptions(const std::vector<std::string>& args, size_t first, bool checking) {
+  Options o;
+  for (size_t i = first; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--set") {
+      o.overrides.push_back(optionValue(args, i, "a KEY=VALUE"));
+    } else if (!checking && (a == "-o" || a == "--output")) {
+      o.request.output = optionValue(args, i, "a folder name");
+    } else if (!checking && a == "--stop-file") {
+      o.request.stop_file = optionValue(args, i, "a file name");
+    } else if (!checking && a == "--overwrite") {
+      o.request.overwrite = true;
+    } else if (!checking && (a == "--quiet" || a == "-q")) {
+      o.quiet = true;
+    } else if (!checking && (a == "--verbose" || a == "-v")) {
+      o.verbose = true;
+    } else if (!a.empty() && a[0] == '-') {
+      throw ArgumentError("unknown option '" + a + "'" + (checking ? " for --check" : "") + "\n" + kUsage);
+    } else if (o.config.empty()) {
+      o.config = a;
+    } else {
+      throw ArgumentError("more than one CONFIG given ('" + o.config + "', '" + a + "')");
+    }
+  }
+  if (o.config.empty()) throw ArgumentError(std::string("no configuration given\n") + kUsage);
+  if (o.quiet && o.verbose) throw ArgumentError("--quiet and --verbose: give one of them");
+  return o;
 }
 
 /// --diagnose RESULT_OR_CONFIG [--derivatives]: the report of run::diagnose.
@@ -110,16 +174,7 @@ int main(int argc, char** argv) {
       std::cout << "crutchgait-solve " << CRUTCHGAIT_VERSION << "\n";
       return 0;
     }
-    if (args[0] == "--check") {
-      if (args.size() != 2) return userError(std::string("--check takes one CONFIG\n") + kUsage);
-      const std::string path = crutchgait::run::configFileOf(args[1]);
-      const auto config = crutchgait::run::readConfigFile(path);
-      crutchgait::run::checkRun(config, path, baseDir(path));
-      std::cout << "OK: " << path << " (" << crutchgait::gait::nameOf(config.gait.pattern) << ", "
-                << crutchgait::gait::nameOf(config.actuation.type) << ", "
-                << crutchgait::gait::nameOf(config.model.dimension) << ")\n";
-      return 0;
-    }
+    if (args[0] == "--check") return check(parseOptions(args, 1, true));
     if (args[0] == "--diagnose") return diagnose(args);
     if (args[0] == "--write-reference-models") {
       if (args.size() != 2)
@@ -127,29 +182,9 @@ int main(int argc, char** argv) {
       crutchgait::io::writeReferenceModels(args[1]);
       return 0;
     }
-    std::string config;
-    crutchgait::run::RunRequest request;
-    for (size_t i = 0; i < args.size(); ++i) {
-      if (args[i] == "-o" || args[i] == "--output") {
-        if (i + 1 >= args.size()) return userError("-o needs a DIR");
-        request.output = args[++i];
-        if (request.output.empty()) return userError("-o: value '': expected a folder name");
-      } else if (args[i] == "--stop-file") {
-        if (i + 1 >= args.size()) return userError("--stop-file needs a FILE");
-        request.stop_file = args[++i];
-        if (request.stop_file.empty()) return userError("--stop-file: value '': expected a file name");
-      } else if (args[i] == "--overwrite") {
-        request.overwrite = true;
-      } else if (!args[i].empty() && args[i][0] == '-') {
-        return userError("unknown option '" + args[i] + "'\n" + kUsage);
-      } else if (config.empty()) {
-        config = args[i];
-      } else {
-        return userError("more than one CONFIG given ('" + config + "', '" + args[i] + "')");
-      }
-    }
-    if (config.empty()) return userError(std::string("no configuration given\n") + kUsage);
-    return solve(config, request);
+    return solve(parseOptions(args, 0, false));
+  } catch (const ArgumentError& e) {
+    return userError(e.what());
   } catch (const crutchgait::UserError& e) {
     return userError(e.what());
   } catch (const std::exception& e) {

@@ -200,14 +200,19 @@ void declareObjective(GaitProblem& g, ocp::Phase& phase) {
   }
 }
 
-void measureProblem(GaitProblem& g) {
-  const multibody::Model& model = *g.model;
-  const double gravity = -model.gravity().y();
+/// The subject's mass: the model's without the crutches.
+double bodyMass(const multibody::Model& model) {
   double crutch_mass = 0.0;
   for (const auto& b : model.bodies())
     if (b.name.rfind("crutch", 0) == 0) crutch_mass += b.mass;
+  return model.totalMass() - crutch_mass;
+}
+
+void measureProblem(GaitProblem& g) {
+  const multibody::Model& model = *g.model;
+  const double gravity = -model.gravity().y();
   g.system_weight = model.totalMass() * gravity;
-  g.body_weight = (model.totalMass() - crutch_mass) * gravity;
+  g.body_weight = bodyMass(model) * gravity;
   g.duration = g.config.gait.stride / g.config.gait.speed;
   g.torque_scale = 0.1 * g.body_weight;  // BW x 0.1 m: about 60 N m for 60 kg
   g.sagittal = isSagittal(model);
@@ -260,6 +265,17 @@ std::vector<int> actuatedCoordinates(const multibody::Model& model) {
   for (int i = 0; i < model.nq(); ++i)
     if (!isRoot(model.coordinates()[i])) out.push_back(i);
   return out;
+}
+
+std::vector<double> actuatedTorqueBounds(const GaitConfig& config, const multibody::Model& model) {
+  const std::vector<int> actuated = actuatedCoordinates(model);
+  if (config.actuation.type != Actuation::Mtg)
+    return std::vector<double>(actuated.size(), config.actuation.max_torque);
+  std::vector<double> bounds;
+  for (const biomech::MtgPair& pair : mtgPairsFor(config, model, actuated, bodyMass(model)))
+    bounds.push_back(std::max(pair.positive.tau_max * pair.positive.strength_scale,
+                              pair.negative.tau_max * pair.negative.strength_scale));
+  return bounds;
 }
 
 multibody::ModelSpec modelSpecFor(const GaitConfig& config, const std::string& base_dir) {

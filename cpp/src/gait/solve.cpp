@@ -11,6 +11,7 @@
 #include "crutchgait/gait/guess.hpp"
 #include "crutchgait/gait/physics_checks.hpp"
 #include "crutchgait/multibody.hpp"
+#include "crutchgait/run_phase.hpp"
 
 namespace crutchgait::gait {
 
@@ -208,6 +209,7 @@ StageRun runStage(const GaitConfig& config, SolveStage stage,
                   const std::optional<nlp::NlpIterate>& warm_start, const GaitSolveOptions& options,
                   bool watch_stall = false) {
   StageRun run;
+  announcePhase(options.progress, RunPhase::Building);
   const std::unique_ptr<GaitProblem> problem = buildGaitProblem(config, options.base_dir);
   nlp::OcpSolveOptions solve;
   solve.transcription.scaling = problem->scaling;

@@ -144,7 +144,8 @@ std::string tag(const std::string& name, const std::string& value) {
 
 class OsimWriter {
  public:
-  explicit OsimWriter(const Model& model) : model_(model) {}
+  OsimWriter(const Model& model, const std::vector<OsimActuator>& actuators)
+      : model_(model), actuators_(actuators) {}
 
   std::string write() {
     out_ << "<?xml version=\"1.0\" encoding=\"UTF-8\" ?>\n";
@@ -157,6 +158,7 @@ class OsimWriter {
     out_ << "    <Ground name=\"ground\"/>\n";
     writeBodies();
     writeJoints();
+    writeActuators();
     writeMarkers();
     writeContactSpheres();
     out_ << "  </Model>\n";
@@ -252,6 +254,20 @@ class OsimWriter {
     out_ << "            </TransformAxis>\n";
   }
 
+  /// Torque = control x optimal force, the bound of the engine's torque; controls unbounded, as passive
+  /// torques (part of the engine's actuator torque) may add to the bound.
+  void writeActuators() {
+    out_ << "    <ForceSet name=\"forceset\">\n      <objects>\n";
+    for (const OsimActuator& a : actuators_) {
+      out_ << "        <CoordinateActuator name=\"" << detail::xmlEscape(osimActuatorName(a.coordinate))
+           << "\">\n";
+      out_ << "          " << tag("coordinate", detail::xmlEscape(a.coordinate)) << "\n";
+      out_ << "          " << tag("optimal_force", detail::number(a.optimal_force)) << "\n";
+      out_ << "        </CoordinateActuator>\n";
+    }
+    out_ << "      </objects>\n      <groups/>\n    </ForceSet>\n";
+  }
+
   void writeMarkers() {
     out_ << "    <MarkerSet name=\"markerset\">\n      <objects>\n";
     for (const auto& p : model_.points()) {
@@ -297,13 +313,39 @@ class OsimWriter {
   }
 
   const Model& model_;
+  const std::vector<OsimActuator>& actuators_;
   std::ostringstream out_;
 };
 
+void checkActuators(const Model& model, const std::vector<OsimActuator>& actuators) {
+  for (const OsimActuator& a : actuators) {
+    if (!model.hasCoordinate(a.coordinate))
+      throw std::invalid_argument("OpenSim export: an actuator on '" + a.coordinate +
+                                  "', which is no coordinate of model '" + model.name() + "'");
+    if (!(a.optimal_force > 0.0) || !std::isfinite(a.optimal_force))
+      throw std::invalid_argument("OpenSim export: the actuator on '" + a.coordinate +
+                                  "' has optimal force " + detail::number(a.optimal_force) +
+                                  ", expected a positive number");
+  }
+}
+
 }  // namespace
 
-std::string modelToOsim(const Model& model) {
-  return OsimWriter(model).write();
+std::string osimActuatorName(const std::string& coordinate) {
+  return coordinate + "_actuator";
+}
+
+std::string osimStatePath(const Model& model, const std::string& coordinate, const std::string& variable) {
+  for (const JointSpec& joint : model.joints())
+    for (const JointStepSpec& step : joint.steps)
+      if (step.coordinate == coordinate) return "/jointset/" + joint.name + "/" + coordinate + "/" + variable;
+  throw std::invalid_argument("osimStatePath: no joint of model '" + model.name() + "' drives '" +
+                              coordinate + "'");
+}
+
+std::string modelToOsim(const Model& model, const std::vector<OsimActuator>& actuators) {
+  checkActuators(model, actuators);
+  return OsimWriter(model, actuators).write();
 }
 
 void writeOsim(const Model& model, const std::string& path) {

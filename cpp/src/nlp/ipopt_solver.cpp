@@ -255,16 +255,22 @@ class IpoptAdapter final : public Ipopt::TNLP {
       return;
     std::ostream& os = *options_.progress;
     if (!header_printed_) {
-      os << "iter    objective     inf_pr    inf_du  lg(mu)    ||d||  lg(rg)  alpha_du  alpha_pr  ls\n";
+      os << "columns: infeasibility = largest constraint violation (scaled), optimality = dual infeasibility "
+            "(how far from a stationary point); both fall below the tolerance at convergence; lg(mu) barrier "
+            "parameter, ||d|| step, lg(rg) regularization, alpha_du/alpha_pr step sizes, ls line-search "
+            "trials, r = restoration\n";
+      os << "iter    objective  infeasibility  optimality  lg(mu)    ||d||  lg(rg)  alpha_du  alpha_pr  ls  "
+            "elapsed\n";
       header_printed_ = true;
     }
-    char line[160];
+    char line[180];
     std::snprintf(
-        line, sizeof line, "%4d%c %13.6e %9.2e %9.2e %6.1f %9.2e %6s %9.2e %9.2e %3d\n", r.iteration,
+        line, sizeof line, "%4d%c %13.6e %14.2e %11.2e %6.1f %9.2e %6s %9.2e %9.2e %3d %7.1fs\n", r.iteration,
         r.restoration ? 'r' : ' ', r.objective, r.primal_infeasibility, r.dual_infeasibility,
         std::log10(std::max(r.barrier_parameter, 1e-300)), r.step_norm,
         r.regularization > 0 ? std::to_string(std::log10(r.regularization)).substr(0, 5).c_str() : "-",
-        r.dual_step, r.primal_step, r.line_search_trials);
+        r.dual_step, r.primal_step, r.line_search_trials,
+        std::chrono::duration<double>(Clock::now() - started_).count());
     os << line << std::flush;
   }
 
@@ -273,6 +279,7 @@ class IpoptAdapter final : public Ipopt::TNLP {
   NlpSolution& out_;
   Eigen::VectorXd start_, last_iterate_;
   bool finalized_ = false, header_printed_ = false;
+  Clock::time_point started_ = Clock::now();  ///< the elapsed time of the progress lines counts from here
   double eval_seconds_ = 0.0;
 };
 

@@ -1,10 +1,13 @@
 #include "crutchgait/nlp/ocp_solver.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 #include <stdexcept>
 
+#include "crutchgait/run_phase.hpp"
 #include "crutchgait/transcription/lgr.hpp"
 
 namespace crutchgait::nlp {
@@ -121,10 +124,18 @@ OcpResult collectResult(transcription::Transcription& tr, const NlpSolution& sol
 
 OcpResult solveOcp(const ocp::Problem& problem, const std::vector<Mesh>& meshes, const ocp::Guess& guess,
                    const OcpSolveOptions& options) {
-  transcription::Transcription tr(problem, meshes, guess, options.transcription);
   std::ostream* progress = options.solver.progress;
-  if (progress)
+  announcePhase(progress, RunPhase::Taping);
+  const auto taping_started = std::chrono::steady_clock::now();
+  transcription::Transcription tr(problem, meshes, guess, options.transcription);
+  if (progress) {
     for (const auto& w : tr.warnings()) *progress << "warning: " << w << "\n";
+    *progress << "problem: " << tr.variableCount() << " variables, " << tr.constraintCount()
+              << " constraints, " << tr.jacobianRows().size() << " Jacobian and " << tr.hessianRows().size()
+              << " Hessian nonzeros (taped in " << std::fixed << std::setprecision(1)
+              << std::chrono::duration<double>(std::chrono::steady_clock::now() - taping_started).count()
+              << " s)" << std::defaultfloat << std::setprecision(6) << "\n";
+  }
   SolverOptions solver = options.solver;
   std::string warm_start;
   if (options.warm_start) {
@@ -138,6 +149,7 @@ OcpResult solveOcp(const ocp::Problem& problem, const std::vector<Mesh>& meshes,
     solver.initial_point = std::move(start.x);
     solver.dual_start = std::move(start.dual);
   }
+  announcePhase(progress, RunPhase::Solving);
   const NlpSolution solution = solveNlp(tr, solver);
   OcpResult result = collectResult(tr, solution, options.worst_violations);
   result.warm_start = std::move(warm_start);

@@ -10,7 +10,9 @@
 #include "crutchgait/gait/actuation/weakness_groups.hpp"
 #include "crutchgait/gait/pattern.hpp"
 #include "crutchgait/run/config_file.hpp"
+#include "crutchgait/run/config_overrides.hpp"
 #include "crutchgait/run/gait_run.hpp"
+#include "crutchgait/run/run_summary.hpp"
 #include "crutchgait/user_error.hpp"
 
 namespace py = pybind11;
@@ -35,7 +37,8 @@ class PythonLineStream : public std::stringbuf {
 };
 
 py::dict solveConfig(const std::string& toml, const std::string& source, const std::string& base_dir,
-                     const std::string& output, bool overwrite, bool progress, const std::string& stop_file) {
+                     const std::string& output, bool overwrite, bool progress, const std::string& stop_file,
+                     int progress_every) {
   const gait::GaitConfig config = run::parseConfigToml(toml, source);
   PythonLineStream buffer;
   std::ostream lines(&buffer);
@@ -48,6 +51,7 @@ py::dict solveConfig(const std::string& toml, const std::string& source, const s
   request.stop_file = stop_file;
   request.stop_file_key = "stop_file";
   request.progress = progress ? &lines : nullptr;
+  request.progress_every = progress_every;
   run::RunOutcome outcome;
   {
     // Without the GIL, SIGINT and SIGTERM reach run::runGait's handlers: a clean "interrupted" run.
@@ -123,8 +127,15 @@ void bindGait(py::module_& m) {
         "[actuation.weakness] accepts.");
   m.def("solve_config", &solveConfig, py::arg("toml"), py::arg("source"), py::arg("base_dir"),
         py::arg("output"), py::arg("overwrite"), py::arg("progress"), py::arg("stop_file") = "",
+        py::arg("progress_every") = 10,
         "Validate, claim the result folder, solve and write it, for a configuration given as TOML text "
-        "(run::runGait).");
+        "(run::runGait); a progress line every `progress_every` iterations.");
+  m.def(
+      "run_summary", [](const std::string& folder) { return run::runSummary(folder); }, py::arg("folder"),
+      "The summary both CLIs print when a run ends, from the folder's result.json (run::runSummary).");
+  m.def("config_with_overrides", &run::withOverrides, py::arg("toml"), py::arg("assignments"),
+        "The TOML text with each 'key=value' (--set) set, each checked as a configuration key "
+        "(run::withOverrides).");
 }
 
 }  // namespace crutchgait::python

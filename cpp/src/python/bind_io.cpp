@@ -56,6 +56,7 @@ void bindIo(py::module_& m) {
   m.attr("MODELS_DIR") = CRUTCHGAIT_MODELS_DIR;  // the source tree's models/ (a fallback for info)
   m.def("available_linear_solvers", &availableLinearSolvers,
         "Linear solvers this Ipopt can use here (MUMPS always; HSL/Pardiso when their libraries load).");
+  m.def("ipopt_version", &nlp::ipoptVersion, "The version of the Ipopt the engine is built with.");
 }
 
 }  // namespace crutchgait::python

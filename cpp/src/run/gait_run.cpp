@@ -8,6 +8,7 @@
 #include "crutchgait/run/config_file.hpp"
 #include "crutchgait/run/reserved_folder.hpp"
 #include "crutchgait/run/result_folder.hpp"
+#include "crutchgait/run_phase.hpp"
 #include "crutchgait/stop_signals.hpp"
 #include "crutchgait/user_error.hpp"
 #include "crutchgait/user_file.hpp"
@@ -106,6 +107,7 @@ RunOutcome runGait(const gait::GaitConfig& config, const RunRequest& request) {
   gait::GaitSolveOptions options;
   options.base_dir = request.base_dir;
   options.progress = request.progress;
+  options.progress_every = request.progress_every;
   options.stop_file = stopFileOf(config, request);
   const bool from_request = !request.output.empty();
   const ReservedFolder folder(
@@ -117,6 +119,7 @@ RunOutcome runGait(const gait::GaitConfig& config, const RunRequest& request) {
   RunOutcome out;
   out.result = gait::solveGait(withAbsoluteFiles(config, request.base_dir), options);
   if (stopSignal() != 0) recordLateStop(out.result, stopSignalName());
+  announcePhase(request.progress, RunPhase::Writing, folder.path());
   writeResultFolder(out.result, folder.path());
   out.folder = folder.path();
   out.interrupted = stopSignal() != 0 || out.result.ocp.status == nlp::SolveStatus::Interrupted;

@@ -13,6 +13,7 @@
 #include <variant>
 
 #include "crutchgait/gait/physics_checks.hpp"
+#include "crutchgait/gait/problem.hpp"
 #include "crutchgait/io/model_file.hpp"
 #include "crutchgait/io/nlp_iterate_file.hpp"
 #include "crutchgait/io/osim_export.hpp"
@@ -38,6 +39,7 @@ struct Table {
   std::vector<std::string> columns;  ///< including "time"
   std::vector<std::string> units;    ///< per column: "s", "deg", "rad", "m", "N", "N m", ... ("" = none)
   Eigen::MatrixXd values;            ///< rows x columns
+  std::vector<std::pair<std::string, std::string>> header;  ///< extra key=value lines of the .sto header
 };
 
 /// Rows to write: a row whose time equals the previous row's (a phase junction) is written once, so the
@@ -66,6 +68,7 @@ class TableBuilder {
     table_.units.push_back(unit);
     columns_.push_back(std::move(column));
   }
+  void addHeader(const std::string& key, const std::string& value) { table_.header.emplace_back(key, value); }
   Table build() {
     table_.values.resize(static_cast<Eigen::Index>(rows_.size()), static_cast<Eigen::Index>(columns_.size()));
     for (size_t c = 0; c < columns_.size(); ++c)
@@ -203,6 +206,38 @@ Table ocpTable(const GaitResult& r, const multibody::Model& model, bool states) 
   return b.build();
 }
 
+/// The states (coordinate values and speeds) and controls (actuator torque / optimal force) of the result
+/// as a MocoTrajectory file: columns named by OpenSim paths, states first, with the num_* header keys
+/// MocoTrajectory(path) reads.
+Table trajectoryTable(const GaitResult& r, const multibody::Model& model,
+                      const std::vector<io::OsimActuator>& actuators) {
+  requireColumns(r.speeds, "speeds");
+  requireRows(r.speeds.values, r.time.size(), "speeds");
+  TableBuilder t("trajectory", ".sto", r.time);
+  const auto& names = r.coordinates.names;
+  for (const char* variable : {"value", "speed"}) {
+    const TimeSeries& series = variable[0] == 'v' ? r.coordinates : r.speeds;
+    for (size_t c = 0; c < names.size(); ++c)
+      t.add(io::osimStatePath(model, names[c], variable), coordinateUnit(model, names[c], variable[0] == 's'),
+            series.values.col(static_cast<Eigen::Index>(c)), 1.0);
+  }
+  const std::vector<std::string>& torques = r.joint_torques_actuator.names;
+  for (const io::OsimActuator& a : actuators) {
+    const auto column = std::find(torques.begin(), torques.end(), a.coordinate) - torques.begin();
+    if (column == static_cast<std::ptrdiff_t>(torques.size()))
+      throw std::invalid_argument("writeResultFolder: joint_torques_actuator has no column '" + a.coordinate +
+                                  "' for its OpenSim actuator");
+    t.add("/forceset/" + io::osimActuatorName(a.coordinate), "",
+          r.joint_torques_actuator.values.col(static_cast<Eigen::Index>(column)), 1.0 / a.optimal_force);
+  }
+  const std::string zero = "0";
+  t.addHeader("num_states", std::to_string(2 * names.size()));
+  t.addHeader("num_controls", std::to_string(actuators.size()));
+  for (const char* key : {"num_multipliers", "num_derivatives", "num_slacks", "num_parameters"})
+    t.addHeader(key, zero);
+  return t.build();
+}
+
 /// Force, point and torque columns `<prefix>_force_v{x,y,z}`, `<prefix>_force_p{x,y,z}`,
 /// `<prefix>_torque_{x,y,z}` in OpenSim's external-loads layout, world frame.
 void addWrenchColumns(TableBuilder& t, const std::string& prefix, const Eigen::MatrixXd& force,
@@ -249,7 +284,9 @@ std::string storageText(const Table& t, const GaitResult& r) {
       << "\ninDegrees=" << (t.in_degrees ? "yes" : "no") << "\nsuccess=" << (r.success() ? "true" : "false")
       << "\nstatus=" << r.status() << "\nobjective=" << headerValue(r.ocp.objective)
       << "\niterations=" << r.ocp.iterations << "\nunits=SI" << (t.in_degrees ? ", rotations in degrees" : "")
-      << "\nendheader\n";
+      << "\n";
+  for (const auto& [key, value] : t.header) out << key << "=" << value << "\n";
+  out << "endheader\n";
   for (size_t c = 0; c < t.columns.size(); ++c) out << (c ? "\t" : "") << t.columns[c];
   out << "\n";
   for (Eigen::Index i = 0; i < t.values.rows(); ++i) {
@@ -530,7 +567,25 @@ void writeFileByRename(const std::string& text, const fs::path& path, const std:
                              "' failed: " + ec.message());
 }
 
-std::vector<Table> resultTables(const GaitResult& r, const multibody::Model& model) {
+/// The CoordinateActuators of model.osim: one per actuated coordinate, its optimal force the run's torque
+/// bound; none (and a warning) when the bounds cannot be had (e.g. an MTG file gone since the run).
+std::vector<io::OsimActuator> exportedActuators(const GaitResult& r, const multibody::Model& model,
+                                                std::vector<std::string>& warnings) {
+  std::vector<io::OsimActuator> out;
+  try {
+    const std::vector<int> actuated = gait::actuatedCoordinates(model);
+    const std::vector<double> bounds = gait::actuatedTorqueBounds(r.config, model);
+    for (size_t k = 0; k < actuated.size(); ++k)
+      out.push_back({model.coordinates()[actuated[k]].name, bounds[k]});
+  } catch (const std::exception& e) {
+    warnings.push_back(std::string("model.osim and trajectory.sto have no actuators: ") + e.what());
+    out.clear();
+  }
+  return out;
+}
+
+std::vector<Table> resultTables(const GaitResult& r, const multibody::Model& model,
+                                const std::vector<io::OsimActuator>& actuators) {
   std::vector<Table> tables;
   tables.push_back(coordinatesTable(r, model));
   if (!r.speeds.empty())
@@ -543,6 +598,7 @@ std::vector<Table> resultTables(const GaitResult& r, const multibody::Model& mod
     tables.push_back(ocpTable(r, model, true));
     tables.push_back(ocpTable(r, model, false));
   }
+  if (!r.speeds.empty()) tables.push_back(trajectoryTable(r, model, actuators));
   tables.push_back(grfTable(r));
   tables.push_back(bodyLoadsTable(r));
   tables.push_back(torquesTable(r, model));
@@ -558,18 +614,22 @@ std::vector<Table> resultTables(const GaitResult& r, const multibody::Model& mod
 
 std::string resultJson(const GaitResult& result, const std::vector<std::string>& files) {
   const multibody::Model model(result.model);
-  return resultDocument(result, model, resultTables(result, model), {files, {}, {}}).dump(2) + "\n";
+  FolderContents contents{files, {}, {}};
+  const std::vector<Table> tables =
+      resultTables(result, model, exportedActuators(result, model, contents.warnings));
+  return resultDocument(result, model, tables, contents).dump(2) + "\n";
 }
 
 void writeResultFolder(const GaitResult& result, const std::string& dir) {
   const multibody::Model model(result.model);
-  const std::vector<Table> tables = resultTables(result, model);  // validates before anything is written
+  FolderContents contents;
+  const std::vector<io::OsimActuator> actuators = exportedActuators(result, model, contents.warnings);
+  const std::vector<Table> tables = resultTables(result, model, actuators);  // validates before any write
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir))
     throw std::runtime_error("writeResultFolder: cannot create the folder '" + dir + "': " + ec.message());
   const fs::path root(dir);
-  FolderContents contents;
   const auto write = [&](const std::string& name, const std::string& text, const std::string& what) {
     writeFileByRename(text, root / name, what);
     contents.files.push_back(name);
@@ -580,7 +640,7 @@ void writeResultFolder(const GaitResult& result, const std::string& dir) {
   }
   write("external_loads.xml", externalLoadsXml(result), "OpenSim external loads");
   try {
-    write("model.osim", io::modelToOsim(model), "OpenSim model");
+    write("model.osim", io::modelToOsim(model, actuators), "OpenSim model");
   } catch (const io::ExportError& e) {
     contents.not_written.push_back("model.osim");
     contents.warnings.push_back(std::string("model.osim not written: ") + e.what());

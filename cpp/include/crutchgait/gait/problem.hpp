@@ -90,6 +90,10 @@ multibody::ModelSpec modelSpecFor(const GaitConfig& config, const std::string& b
 /// The coordinates the joints drive: every one but the pelvis's six (the root, moved by residuals only).
 std::vector<int> actuatedCoordinates(const multibody::Model& model);
 
+/// The bound of each actuated coordinate's joint torque (in actuatedCoordinates' order) [N m]: the ideal
+/// torques' actuation.max_torque, or an MTG pair's larger maximal isometric torque (weakness applied).
+std::vector<double> actuatedTorqueBounds(const GaitConfig& config, const multibody::Model& model);
+
 /// Mesh breaks at the schedule's window edges, `intervals` in total, distributed by segment length.
 transcription::Mesh scheduleMesh(const std::vector<double>& edges, int intervals, int degree);
 

@@ -20,6 +20,7 @@ struct RunRequest {
   std::string stop_file;          ///< "" = the configuration's solver.stop_file
   std::string stop_file_key = "--stop-file";  ///< how the caller names `stop_file` in errors
   std::ostream* progress = nullptr;  ///< "result folder: ..." (and why, when not the one requested), progress
+  int progress_every = 10;           ///< a solver progress line every this many iterations
 };
 
 struct RunOutcome {
