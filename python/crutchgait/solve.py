@@ -38,7 +38,7 @@ def _as_config(config, overrides: Sequence[str] = ()) -> Config:
         cfg = load_config(_core.config_file_of(str(config)))
     if not overrides:
         return cfg
-    return parse_config(_core.config_with_overrides(cfg.to_toml(), list(overrides)), cfg.source)
+    return parse_config(_core.config_with_overrides(cfg.to_toml(), list(overrides), cfg.source), cfg.source)
 
 
 def _base_dir(cfg: Config) -> str:

@@ -52,6 +52,12 @@ def test_set_overrides_a_key_and_is_checked_like_the_file(cli, tmp_path):
     p = cli("check", config, "--set", 'gait.pattern="swing-through"', "--set", "gait.speed=0.9")
     assert p.returncode == 0, p.stderr
     assert "swing-through" in p.stdout and "three-point" not in p.stdout
+    mtg = tmp_path / "mtg.toml"
+    mtg.write_text('[actuation]\ntype = "mtg"\n')
+    p = cli("check", mtg, "--set", "actuation.weakness.knee_extension_r=0.5")  # valid with the file's keys
+    assert p.returncode == 0, p.stderr
+    p = cli("check", mtg, "--set", "actuation.weakness.knee_extension_r=-0.5")
+    assert p.returncode == 2 and p.stderr.count("--set") == 1 and "knee_extension_r" in p.stderr, p.stderr
     for assignment, fragments in [
         ("solver.max_iteratons=5", ["--set", "solver.max_iteratons"]),
         ("gait.speed=-1", ["--set", "gait.speed", "-1"]),

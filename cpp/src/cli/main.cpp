@@ -75,7 +75,7 @@ crutchgait::gait::GaitConfig readConfig(const std::string& path, const std::vect
   const crutchgait::gait::GaitConfig config = crutchgait::run::readConfigFile(path);
   if (overrides.empty()) return config;
   return crutchgait::run::parseConfigToml(
-      crutchgait::run::withOverrides(crutchgait::run::configToToml(config), overrides), path);
+      crutchgait::run::withOverrides(crutchgait::run::configToToml(config), overrides, path), path);
 }
 
 int solve(Options options) {

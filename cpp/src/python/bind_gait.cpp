@@ -134,6 +134,7 @@ void bindGait(py::module_& m) {
       "run_summary", [](const std::string& folder) { return run::runSummary(folder); }, py::arg("folder"),
       "The summary both CLIs print when a run ends, from the folder's result.json (run::runSummary).");
   m.def("config_with_overrides", &run::withOverrides, py::arg("toml"), py::arg("assignments"),
+        py::arg("source"),
         "The TOML text with each 'key=value' (--set) set, each checked as a configuration key "
         "(run::withOverrides).");
 }

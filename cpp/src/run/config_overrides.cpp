@@ -38,20 +38,48 @@ toml::table assignmentTable(const std::string& assignment) {
     throw UserError(kSource, key, "'" + value + "'",
                     "a TOML value: a number, true/false, or a string in quotes (" + key + "='\"text\"')");
   }
-  parseConfigToml(text, kSource);  // the key exists and takes such a value
   return table;
+}
+
+/// Whether an error about configuration key `error_key` is about the assignment of `key` (the key, a table
+/// holding it, or a key inside it).
+bool concerns(const std::string& error_key, const std::string& key) {
+  const auto within = [](const std::string& inner, const std::string& outer) {
+    return inner == outer || inner.rfind(outer + ".", 0) == 0;
+  };
+  return !error_key.empty() && (within(error_key, key) || within(key, error_key));
+}
+
+/// The merged configuration checked: a mistake about an assigned key is said of --set, any other of `source`.
+void checkMerged(const std::string& text, const std::string& source, const std::vector<std::string>& keys) {
+  try {
+    parseConfigToml(text, source);
+  } catch (const UserError& e) {
+    for (const std::string& key : keys) {
+      if (!concerns(e.key(), key)) continue;
+      const std::string prefix = (e.file().empty() ? "" : e.file() + ": ") + e.key() + ": ";
+      const std::string message = e.what();
+      throw UserError::problem(kSource, e.key(),
+                               message.rfind(prefix, 0) == 0 ? message.substr(prefix.size()) : message);
+    }
+    throw;
+  }
 }
 
 }  // namespace
 
-std::string withOverrides(const std::string& toml, const std::vector<std::string>& assignments) {
+std::string withOverrides(const std::string& toml, const std::vector<std::string>& assignments,
+                          const std::string& source) {
   if (assignments.empty()) return toml;
-  std::vector<toml::table> tables;
-  for (const std::string& a : assignments) tables.push_back(assignmentTable(a));
-  toml::table merged = toml::parse(toml);
-  for (const toml::table& t : tables) mergeInto(merged, t);
+  toml::table merged = toml::parse(toml, source);
+  std::vector<std::string> keys;
+  for (const std::string& a : assignments) {
+    mergeInto(merged, assignmentTable(a));
+    keys.push_back(a.substr(0, a.find('=')));
+  }
   std::ostringstream out;
   out << merged;
+  checkMerged(out.str(), source, keys);
   return out.str();
 }
 

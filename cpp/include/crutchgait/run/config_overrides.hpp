@@ -6,10 +6,11 @@
 
 namespace crutchgait::run {
 
-/// The TOML text `toml` with each `key=value` of `assignments` set (a dotted key of the configuration, a
-/// value in TOML syntax: numbers and booleans bare, strings in quotes). Each assignment is checked on its
-/// own as a configuration would be, so a UserError names "--set", the key and what was expected, before the
-/// merged text is (the caller's parseConfigToml).
-std::string withOverrides(const std::string& toml, const std::vector<std::string>& assignments);
+/// The TOML text `toml` (the configuration `source`) with each `key=value` of `assignments` set, later
+/// ones over earlier ones (a dotted key of the configuration, a value in TOML syntax: numbers and booleans
+/// bare, strings in quotes), checked as a configuration: a UserError about an assigned key names "--set",
+/// the key and what was expected; one about another key names `source`.
+std::string withOverrides(const std::string& toml, const std::vector<std::string>& assignments,
+                          const std::string& source);
 
 }  // namespace crutchgait::run
