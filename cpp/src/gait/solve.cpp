@@ -11,7 +11,7 @@
 #include "crutchgait/gait/guess.hpp"
 #include "crutchgait/gait/physics_checks.hpp"
 #include "crutchgait/multibody.hpp"
-#include "crutchgait/run_phase.hpp"
+#include "crutchgait/progress_phase.hpp"
 
 namespace crutchgait::gait {
 

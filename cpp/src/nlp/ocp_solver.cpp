@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "crutchgait/run_phase.hpp"
+#include "crutchgait/progress_phase.hpp"
 #include "crutchgait/transcription/lgr.hpp"
 
 namespace crutchgait::nlp {

@@ -5,10 +5,10 @@
 
 #include "crutchgait/gait/solve.hpp"
 #include "crutchgait/nlp/ipopt_solver.hpp"
+#include "crutchgait/progress_phase.hpp"
 #include "crutchgait/run/config_file.hpp"
 #include "crutchgait/run/reserved_folder.hpp"
 #include "crutchgait/run/result_folder.hpp"
-#include "crutchgait/run_phase.hpp"
 #include "crutchgait/stop_signals.hpp"
 #include "crutchgait/user_error.hpp"
 #include "crutchgait/user_file.hpp"
