@@ -12,6 +12,7 @@
 #include "crutchgait/gait/physical_dynamics.hpp"
 #include "crutchgait/gait/physics_checks.hpp"
 #include "crutchgait/multibody.hpp"
+#include "crutchgait/progress_phase.hpp"
 
 namespace crutchgait::gait {
 
@@ -254,6 +255,7 @@ StageRun runStage(const GaitConfig& config, SolveStage stage,
                   const std::optional<nlp::NlpIterate>& warm_start, const GaitSolveOptions& options,
                   bool final, bool watch_stall = false) {
   StageRun run;
+  announcePhase(options.progress, RunPhase::Building);
   const std::unique_ptr<GaitProblem> problem = buildGaitProblem(config, options.base_dir);
   nlp::OcpSolveOptions solve;
   solve.transcription.scaling = problem->scaling;
