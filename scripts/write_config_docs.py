@@ -31,7 +31,21 @@ suggested). Every result folder holds `config.toml`, the complete configuration 
 in the shortest form that reads back to the same double, `model.file` and `guess.file` as absolute paths),
 which re-runs the same simulation from any working directory; both command lines also take the result
 folder or its `result.json` for it. `crutchgait check` and `crutchgait-solve --check` also read every file
-the configuration names and ask Ipopt whether it accepts the options, without solving.
+the configuration names, ask Ipopt whether it accepts the options, and check the stop file and the output
+folder, without solving.
+
+A model file decides the model: with `model.file`, the keys `model.subject`, `height`, `mass`, `sex`,
+`dimension`, `crutch_length` and `crutch_mass` must be left out (giving one, even at its default value, is
+an error naming it), so that nothing is recorded that was not solved; a result's `config.toml` then holds
+none of them.
+
+Extreme runs: before a run (and in `check`) the memory its solve will need is estimated from the size of
+its NLP (variables and Jacobian and Hessian nonzeros, extrapolated exactly from two small meshes of the
+same degree, at about 330 bytes per nonzero as measured with MUMPS); above 2 GB both command lines print a
+warning line, recorded in `result.json` too. `solver.max_wall_time` bounds the run's solving time: when it
+passes, the solve ends at its next iteration with status `wall-time limit reached`, the result folder is
+written from that iterate, and the exit code is 3 (Ipopt 3.11.9 has no wall-time option; its
+`max_cpu_time`, which counts CPU time, can be given in `[solver.ipopt]`).
 
 """
 

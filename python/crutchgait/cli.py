@@ -6,7 +6,9 @@ converged to a result that fails a physics check (the result folder is written e
 status), also when SIGINT or SIGTERM stopped the solve (the folder is written from the current iterate,
 status "interrupted"), and when Ctrl-C or SIGTERM stopped the plots or the animation (the summary is
 printed before them; the finished files stay and result.json lists the others): an interrupted run is no
-success, at whatever moment. A second signal ends the program at once."""
+success, at whatever moment; also when the run reached solver.max_wall_time, and when the program failed
+(an error that is no mistake of the user: one line "failed: ..."). A second signal ends the program at
+once."""
 
 from __future__ import annotations
 
@@ -149,7 +151,7 @@ def _print_summary(result) -> None:
 def _check(args) -> int:
     from .solve import check
 
-    config = check(args.config)
+    config = check(args.config, on_warning=lambda w: print(f"warning: {w}"))
     print(f"OK: {config.summary()}")
     return EXIT_OK
 
@@ -342,6 +344,9 @@ def main(argv=None) -> int:
         return EXIT_USER_ERROR
     except BaseException as e:  # a signal, also one that reached here wrapped in another exception
         stop = interruption_in(e)
+        if stop is None and isinstance(e, Exception):  # no mistake of the user: a failure, in one line
+            print(f"crutchgait {args.command}: failed: {type(e).__name__}: {e}", file=sys.stderr)
+            return EXIT_SOLVER_FAILURE
         if stop is None:
             raise
         print(f"crutchgait {args.command}: interrupted ({signal_name(stop)})", file=sys.stderr)

@@ -93,9 +93,10 @@ class Config:
             if model["subject"] != "custom"
             else f"custom {model['height']} m {model['mass']} kg {model['sex']}"
         )
+        dimension = f" {model['dimension']}" if "dimension" in model else ""  # a model file decides it
         g = d["gait"]
         return (
-            f"{subject} {model['dimension']}, {g['pattern']} (injured {g['injured_side']}), "
+            f"{subject}{dimension}, {g['pattern']} (injured {g['injured_side']}), "
             f"{d['actuation']['type']}, stride {g['stride']} m at {g['speed']} m/s, "
             f"mesh {d['mesh']['intervals']} x {d['mesh']['degree']}, output {d['output']['folder']}"
         )

@@ -45,12 +45,15 @@ def _base_dir(cfg: Config) -> str:
     return str(source.parent) if source.is_file() else "."
 
 
-def check(config) -> Config:
+def check(config, on_warning: Callable[[str], None] | None = None) -> Config:
     """Validate a configuration (as `solve` takes it) and everything a solve of it reads (model, MTG and
-    guess files) and uses (Ipopt options, the linear solver), without solving; a UserError names the file,
-    the key and what was expected."""
+    guess files) and uses (Ipopt options, the linear solver, the stop file, the output folder), without
+    solving; a UserError names the file, the key and what was expected. `on_warning` gets each warning a
+    solve would print before it starts (a run estimated to need more than 2 GB of memory)."""
     cfg = _as_config(config)
-    _core.check_config(cfg.to_toml(), cfg.source, _base_dir(cfg))
+    for warning in _core.check_config(cfg.to_toml(), cfg.source, _base_dir(cfg)):
+        if on_warning is not None:
+            on_warning(warning)
     return cfg
 
 

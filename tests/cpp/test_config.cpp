@@ -179,3 +179,33 @@ TEST_CASE("each kind of mistake gives its exact error") {
       CHECK(error == c.error);
   }
 }
+
+TEST_CASE("beside model.file, a key the model file decides is an error, and none of them is recorded") {
+  CHECK(errorOf("[model]\nfile = \"m.toml\"\ndimension = \"3d\"\n") ==
+        "run.toml: model.dimension: is set, but model.file is set: the model file decides the model (its "
+        "bodies, joints, masses, crutches and so its dimension); leave model.dimension out");
+  // Also at the value a default would have: it would be recorded as what was solved.
+  for (const std::string key : {"dimension = \"2d\"", "subject = \"female_160cm_60kg\"", "crutch_mass = 0.5",
+                                "crutch_length = 1.1", "sex = \"male\"", "height = 1.7", "mass = 70.0"}) {
+    CAPTURE(key);
+    const std::string error = errorOf("[model]\nfile = \"m.toml\"\n" + key + "\n");
+    CHECK(error.find("is set, but model.file is set") != std::string::npos);
+  }
+  auto config = parseConfigToml("[model]\nfile = \"m.toml\"\n", "in.toml");
+  const std::string text = configToToml(config);
+  CHECK(text.find("dimension") == std::string::npos);
+  CHECK(text.find("subject") == std::string::npos);
+  CHECK(text.find("file = \"m.toml\"") != std::string::npos);
+  CHECK(configToToml(parseConfigToml(text, "back.toml")) == text);
+  config.model.dimension = crutchgait::biomech::Dimension::D3;  // built in code: the value is checked
+  CHECK_THROWS_WITH(crutchgait::run::validateConfig(config, "code"),
+                    doctest::Contains("code: model.dimension: is set, but model.file is set"));
+}
+
+TEST_CASE("solver.max_wall_time is a number of seconds >= 0 that Ipopt options cannot set") {
+  CHECK(parseConfigToml("[solver]\nmax_wall_time = 2.5\n", "run.toml").solver.max_wall_time == 2.5);
+  CHECK(parseConfigToml("", "run.toml").solver.max_wall_time == 0.0);
+  CHECK(errorOf("[solver]\nmax_wall_time = -1.0\n").find("run.toml: solver.max_wall_time: value -1") == 0);
+  CHECK(errorOf("[solver.ipopt]\nmax_wall_time = 5.0\n") ==
+        "run.toml: solver.ipopt.max_wall_time: this option is set by solver.max_wall_time: set it there");
+}

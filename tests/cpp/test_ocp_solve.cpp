@@ -192,3 +192,16 @@ TEST_CASE("two linked phases with a free junction time solve the one-phase probl
     for (int j = 0; j < ph.time.size(); ++j)
       CHECK((ph.states.row(j).transpose() - t.states(ph.time[j])).cwiseAbs().maxCoeff() < 1e-6);
 }
+
+TEST_CASE("a deadline that has passed stops the solve at its next iteration with its own status") {
+  const auto t = testing::makeTestProblem("brachistochrone");
+  nlp::OcpSolveOptions options;
+  options.solver.deadline = std::chrono::steady_clock::now();
+  const auto r = nlp::solveOcp(t.problem, {transcription::Mesh::uniform(10, 4)}, t.guess, options);
+  CHECK(r.status == nlp::SolveStatus::MaximumWallTime);
+  CHECK(r.status_text == "wall-time limit reached");
+  CHECK(r.nlp.stop_reason == "wall-time limit");
+  CHECK_FALSE(r.success);
+  CHECK(r.iterations == 0);
+  CHECK(r.phases.size() == 1);  // the result holds the iterate it stopped at
+}

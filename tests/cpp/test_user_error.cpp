@@ -37,3 +37,16 @@ TEST_CASE("a problem that is not about one value keeps the problem as its text a
 TEST_CASE("it is caught as a std::runtime_error by code that knows no more") {
   CHECK_THROWS_AS(throw UserError("f", "k", "v", "e"), std::runtime_error);
 }
+
+TEST_CASE("relabeled keeps the form of the mistake and names the caller's file and key") {
+  const UserError value =
+      UserError("", "mu_init", "nan", "a finite number").relabeled("run.toml", "solver.ipopt.mu_init");
+  CHECK(std::string(value.what()) == "run.toml: solver.ipopt.mu_init: value nan: expected a finite number");
+  CHECK(value.value() == "nan");
+  // A problem in words stays one, even when its words end like an expectation.
+  const UserError problem = UserError::problem("", "ipopt options", "Ipopt failed: expected x")
+                                .relabeled("run.toml", "solver.ipopt");
+  CHECK(std::string(problem.what()) == "run.toml: solver.ipopt: Ipopt failed: expected x");
+  CHECK(problem.expected() == "Ipopt failed: expected x");
+  CHECK(problem.value().empty());
+}

@@ -134,3 +134,20 @@ def test_misuse_is_one_line_and_exit_2(args, fragment, result_dir, tmp_path):
     assert len(p.stderr.strip().splitlines()) == 1 and "Traceback" not in p.stderr, p.stderr
     assert fragment in p.stderr
     assert a_file.read_text() == "x"
+
+
+def test_a_failure_that_is_no_user_error_is_one_line_and_exit_3(tmp_path, monkeypatch, capsys):
+    """An engine error that is not the user's mistake (a std::exception other than UserError reaches Python
+    as RuntimeError or ValueError) is reported as a failure, never as a traceback."""
+    import crutchgait.solve
+    from crutchgait.cli import main
+
+    def broken(*_args, **_kwargs):
+        raise RuntimeError("the engine broke")
+
+    monkeypatch.setattr(crutchgait.solve, "check", broken)
+    config = tmp_path / "run.toml"
+    config.write_text("")
+    assert main(["check", str(config)]) == 3
+    err = capsys.readouterr().err
+    assert err == "crutchgait check: failed: RuntimeError: the engine broke\n"

@@ -20,10 +20,15 @@ class UserError : public std::runtime_error {
   const std::string& key() const { return key_; }
   const std::string& value() const { return value_; }
   const std::string& expected() const { return expected_; }
+  /// The same mistake, in the same form, said of another file and key: a layer that knows where a value
+  /// came from (a configuration key) names it instead of the lower layer's name.
+  UserError relabeled(std::string file, std::string key) const;
 
  private:
-  UserError(std::string file, std::string key, std::string value, std::string expected, std::string text);
+  UserError(std::string file, std::string key, std::string value, std::string expected, std::string text,
+            bool is_problem);
   std::string file_, key_, value_, expected_;
+  bool is_problem_ = false;  ///< made by problem(): expected_ is the problem in words
 };
 
 }  // namespace crutchgait

@@ -10,8 +10,9 @@
 // found), 2 user error (arguments, configuration, a result folder that cannot be used: reported before any
 // work), 3 no success: the solver did not converge, converged to a result that fails a physics check, or the
 // run was interrupted (SIGINT, SIGTERM or the stop file: the folder is written from the current iterate
-// with status "interrupted"; a second signal ends the program at once). With 0 and 3 the result folder is
-// written, with its status.
+// with status "interrupted"; a second signal ends the program at once) or reached solver.max_wall_time
+// (status "wall-time limit reached"). With 0 and 3 the result folder is written, with its status. An
+// error that is no mistake of the user is one line "failed: ..." with exit code 3 too.
 #include <cstring>
 #include <filesystem>
 #include <iostream>
@@ -42,6 +43,11 @@ const char* kUsage =
 int userError(const std::string& message) {
   std::cerr << "crutchgait-solve: " << message << "\n";
   return kUserError;
+}
+
+/// A mistake in the arguments, in one line that points to the usage.
+std::string usage(const std::string& mistake) {
+  return mistake + " (see crutchgait-solve --help)";
 }
 
 std::string baseDir(const std::string& config_path) {
@@ -85,13 +91,13 @@ int diagnose(const std::vector<std::string>& args) {
     if (args[i] == "--derivatives")
       options.derivatives = true;
     else if (!args[i].empty() && args[i][0] == '-')
-      return userError("unknown option '" + args[i] + "' for --diagnose\n" + kUsage);
+      return userError(usage("unknown option '" + args[i] + "' for --diagnose"));
     else if (path.empty())
       path = args[i];
     else
       return userError("--diagnose takes one RESULT_OR_CONFIG ('" + path + "', '" + args[i] + "' given)");
   }
-  if (path.empty()) return userError(std::string("--diagnose needs a RESULT_OR_CONFIG\n") + kUsage);
+  if (path.empty()) return userError(usage("--diagnose needs a RESULT_OR_CONFIG"));
   std::cout << crutchgait::run::diagnose(path, options).format();
   return 0;
 }
@@ -101,7 +107,7 @@ int diagnose(const std::vector<std::string>& args) {
 int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 1, argv + argc);
   try {
-    if (args.empty()) return userError(std::string("no configuration given\n") + kUsage);
+    if (args.empty()) return userError(usage("no configuration given"));
     if (args[0] == "--help" || args[0] == "-h") {
       std::cout << kUsage;
       return 0;
@@ -111,19 +117,21 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (args[0] == "--check") {
-      if (args.size() != 2) return userError(std::string("--check takes one CONFIG\n") + kUsage);
+      if (args.size() != 2) return userError(usage("--check takes one CONFIG"));
       const std::string path = crutchgait::run::configFileOf(args[1]);
       const auto config = crutchgait::run::readConfigFile(path);
-      crutchgait::run::checkRun(config, path, baseDir(path));
+      for (const std::string& w : crutchgait::run::checkRun(config, path, baseDir(path)))
+        std::cout << "warning: " << w << "\n";
       std::cout << "OK: " << path << " (" << crutchgait::gait::nameOf(config.gait.pattern) << ", "
                 << crutchgait::gait::nameOf(config.actuation.type) << ", "
-                << crutchgait::gait::nameOf(config.model.dimension) << ")\n";
+                << (config.model.file.empty() ? crutchgait::gait::nameOf(config.model.dimension)
+                                              : config.model.file)
+                << ")\n";
       return 0;
     }
     if (args[0] == "--diagnose") return diagnose(args);
     if (args[0] == "--write-reference-models") {
-      if (args.size() != 2)
-        return userError(std::string("--write-reference-models takes one DIR\n") + kUsage);
+      if (args.size() != 2) return userError(usage("--write-reference-models takes one DIR"));
       crutchgait::io::writeReferenceModels(args[1]);
       return 0;
     }
@@ -141,19 +149,19 @@ int main(int argc, char** argv) {
       } else if (args[i] == "--overwrite") {
         request.overwrite = true;
       } else if (!args[i].empty() && args[i][0] == '-') {
-        return userError("unknown option '" + args[i] + "'\n" + kUsage);
+        return userError(usage("unknown option '" + args[i] + "'"));
       } else if (config.empty()) {
         config = args[i];
       } else {
         return userError("more than one CONFIG given ('" + config + "', '" + args[i] + "')");
       }
     }
-    if (config.empty()) return userError(std::string("no configuration given\n") + kUsage);
+    if (config.empty()) return userError(usage("no configuration given"));
     return solve(config, request);
   } catch (const crutchgait::UserError& e) {
     return userError(e.what());
-  } catch (const std::exception& e) {
-    std::cerr << "crutchgait-solve: error: " << e.what() << "\n";
-    return 1;
+  } catch (const std::exception& e) {  // not the user's mistake: a failure, reported as one (no result)
+    std::cerr << "crutchgait-solve: failed: " << e.what() << "\n";
+    return kSolverFailure;
   }
 }

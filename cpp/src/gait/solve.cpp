@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <chrono>
 #include <cppad/configure.hpp>
 #include <limits>
 #include <memory>
@@ -178,9 +179,12 @@ struct StageRun {
   bool stalled = false;  ///< stopped by the stall rule, not by the user
 };
 
-/// Stopped by the user (the callback or the stop file), not by the stall rule.
-bool interrupted(const StageRun& s) {
-  return s.result.ocp.status == nlp::SolveStatus::Interrupted && !s.stalled;
+/// Stopped by the user (the callback or the stop file; not the stall rule) or by the run's wall-time
+/// limit: either ends the run, whichever stage it reached.
+bool stoppedTheRun(const StageRun& s) {
+  const nlp::SolveStatus status = s.result.ocp.status;
+  return (status == nlp::SolveStatus::Interrupted && !s.stalled) ||
+         status == nlp::SolveStatus::MaximumWallTime;
 }
 
 /// The user's callback, and the stall rule when `watch` is set (`stalled` tells which of them stopped).
@@ -202,10 +206,11 @@ std::string stallText() {
   return s.str();
 }
 
-/// Solves `config` once, within `stage.iteration_limit` iterations; from `warm_start` when given (a
-/// continuation stage), else from the configuration's own guess.
+/// Solves `config` once, within `stage.iteration_limit` iterations and before `deadline`; from
+/// `warm_start` when given (a continuation stage), else from the configuration's own guess.
 StageRun runStage(const GaitConfig& config, SolveStage stage,
                   const std::optional<nlp::NlpIterate>& warm_start, const GaitSolveOptions& options,
+                  const std::optional<std::chrono::steady_clock::time_point>& deadline,
                   bool watch_stall = false) {
   StageRun run;
   const std::unique_ptr<GaitProblem> problem = buildGaitProblem(config, options.base_dir);
@@ -216,6 +221,7 @@ StageRun runStage(const GaitConfig& config, SolveStage stage,
   solve.solver.progress = options.progress;
   solve.solver.progress_every = options.progress_every;
   solve.solver.stop_file = options.stop_file;
+  solve.solver.deadline = deadline;
   solve.solver.on_iteration = stallWatch(options, watch_stall, run.stalled);
   solve.warm_start = warm_start ? warm_start : problem->warm_start;
   const nlp::OcpResult ocp = nlp::solveOcp(problem->ocp, {problem->mesh}, problem->guess, solve);
@@ -245,15 +251,20 @@ std::string stageName(size_t k, size_t stages) {
 }  // namespace
 
 GaitResult solveGait(const GaitConfig& config, const GaitSolveOptions& options) {
+  std::optional<std::chrono::steady_clock::time_point> deadline;
+  if (config.solver.max_wall_time > 0)
+    deadline =
+        std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                               std::chrono::duration<double>(config.solver.max_wall_time));
   const int budget = config.solver.max_iterations;
   const bool automatic = config.solver.continuation == ContinuationMode::Auto;
   const std::vector<GaitConfig> path = automatic ? continuationPath(config) : std::vector<GaitConfig>{};
   // Without an easier neighbour there is nothing to turn to: the direct solve gets the whole budget.
   const int direct_limit = path.empty() ? budget : std::min(budget, config.solver.direct_iterations);
-  StageRun direct =
-      runStage(config, stageOf(config, "direct", direct_limit), std::nullopt, options, !path.empty());
+  StageRun direct = runStage(config, stageOf(config, "direct", direct_limit), std::nullopt, options, deadline,
+                             !path.empty());
   std::vector<SolveStage> stages{direct.stage};
-  if (path.empty() || direct.result.success() || interrupted(direct)) {
+  if (path.empty() || direct.result.success() || stoppedTheRun(direct)) {
     direct.result.stages = stages;
     return direct.result;
   }
@@ -271,10 +282,10 @@ GaitResult solveGait(const GaitConfig& config, const GaitSolveOptions& options) 
     announce(options, stage, why);
     why.clear();
     if (previous) stretchStride(*previous, path[k].gait.stride);
-    StageRun run = runStage(stage_config, std::move(stage), previous, options);
+    StageRun run = runStage(stage_config, std::move(stage), previous, options, deadline);
     used += run.stage.iterations;
     stages.push_back(run.stage);
-    const bool stop = interrupted(run) || !run.result.ocp.success;  // a stage that did not converge ends it
+    const bool stop = stoppedTheRun(run) || !run.result.ocp.success;  // a stage that did not converge ends it
     previous = run.result.ocp.iterate;
     last = std::move(run);
     if (stop) break;
@@ -282,7 +293,7 @@ GaitResult solveGait(const GaitConfig& config, const GaitSolveOptions& options) 
   const bool reached = last && stages.size() == path.size() + 1 && last->result.success();
   GaitResult result = reached ? std::move(last->result) : std::move(direct.result);
   if (!reached) {
-    if (last && interrupted(*last)) {  // the user's stop ends the run, whichever stage it reached
+    if (last && stoppedTheRun(*last)) {  // the user's stop or the time limit ends the run, at any stage
       result.ocp.status = last->result.ocp.status;
       result.ocp.status_text = last->result.ocp.status_text;
       result.ocp.success = false;

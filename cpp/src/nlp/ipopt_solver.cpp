@@ -228,8 +228,14 @@ class IpoptAdapter final : public Ipopt::TNLP {
     if (options_.stop_on_signals && stopSignal() != 0) return stop(stopSignalName());
     if (!options_.stop_file.empty() && std::filesystem::exists(options_.stop_file))
       return stop("stop file " + options_.stop_file);
+    if (options_.deadline && Clock::now() >= *options_.deadline) {
+      timed_out_ = true;
+      return stop("wall-time limit");
+    }
     return true;
   }
+  /// The solve stopped because its deadline passed (not because of the user).
+  bool timedOut() const { return timed_out_; }
 
  private:
   template <class F>
@@ -272,7 +278,7 @@ class IpoptAdapter final : public Ipopt::TNLP {
   const SolverOptions& options_;
   NlpSolution& out_;
   Eigen::VectorXd start_, last_iterate_;
-  bool finalized_ = false, header_printed_ = false;
+  bool finalized_ = false, header_printed_ = false, timed_out_ = false;
   double eval_seconds_ = 0.0;
 };
 
@@ -311,6 +317,8 @@ std::string statusName(SolveStatus status) {
       return "maximum iterations";
     case SolveStatus::MaximumCpuTime:
       return "maximum cpu time";
+    case SolveStatus::MaximumWallTime:
+      return "wall-time limit reached";
     case SolveStatus::RestorationFailed:
       return "restoration failed";
     case SolveStatus::Interrupted:
@@ -459,7 +467,7 @@ NlpSolution solveNlp(transcription::SparseNlp& nlp, const SolverOptions& options
   out.timing.total = std::chrono::duration<double>(Clock::now() - t0).count();
   out.timing.nlp_evaluation = adapter->evaluationSeconds();
   out.timing.solver = out.timing.total - out.timing.nlp_evaluation;
-  out.status = mapStatus(status);
+  out.status = adapter->timedOut() ? SolveStatus::MaximumWallTime : mapStatus(status);
   if (out.status == SolveStatus::Interrupted && out.stop_reason.empty()) out.stop_reason = "user stop";
   out.status_text = statusName(out.status);
   out.success = isSuccess(out.status);

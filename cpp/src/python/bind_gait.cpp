@@ -111,11 +111,11 @@ void bindGait(py::module_& m) {
   m.def(
       "check_config",
       [](const std::string& toml, const std::string& source, const std::string& base_dir) {
-        run::checkRun(run::parseConfigToml(toml, source), source, base_dir);
+        return run::checkRun(run::parseConfigToml(toml, source), source, base_dir);
       },
       py::arg("toml"), py::arg("source"), py::arg("base_dir"),
       "Validate a configuration and everything a solve of it reads and uses, without solving "
-      "(run::checkRun).");
+      "(run::checkRun); the warnings a solve would print before it starts.");
   m.def("gait_patterns", &gaitPatterns, py::arg("injured_side") = "right",
         "Every gait pattern with its contact schedule (swing windows per contact, fractions of the cycle).");
   m.def("weakness_names", &weaknessNames, py::arg("toml"), py::arg("source"), py::arg("base_dir"),

@@ -272,7 +272,13 @@ const std::vector<Field>& fields() {
             "Sex of a custom subject (selects de Leva's segment parameters)."),
         stringField(
             "model.file", [](auto& c) -> auto& { return c.model.file; }, {},
-            "A full model file (TOML) to use instead of a subject; relative to this file."),
+            "A full model file (TOML) to use instead of a subject; relative to this file. The file decides "
+            "the "
+            "model, so model.subject, height, mass, sex, dimension, crutch_length and crutch_mass must then "
+            "be "
+            "left out (giving one is an error, even at its default value), and a result's config.toml "
+            "records "
+            "none of them."),
         choiceField<gait::Dimension>(
             "model.dimension", [](auto& c) -> auto& { return c.model.dimension; }, "Model variant."),
         numberField(
@@ -436,6 +442,13 @@ const std::vector<Field>& fields() {
             "the result folder is written with status 'interrupted' (exit code 3). Relative to the working "
             "directory; it must not exist when the run starts; '' = none. The command-line option "
             "--stop-file overrides it."),
+        numberField(
+            "solver.max_wall_time", [](auto& c) -> auto& { return c.solver.max_wall_time; }, 0.0, 1e9, false,
+            "Seconds of wall-clock time the run's solves may take, every continuation stage included and "
+            "counted from the start of the run's first solve (building and taping included); 0 = no limit. "
+            "When it passes, the solve stops at its next iteration with status 'wall-time limit reached' "
+            "and the result folder is written from that iterate (exit code 3). Ipopt's max_cpu_time, which "
+            "counts CPU time, can be given in [solver.ipopt]."),
         ipoptField(),
         stringField(
             "output.folder", [](auto& c) -> auto& { return c.output.folder; }, {},
@@ -500,6 +513,28 @@ void check(bool ok, const std::string& file, const std::string& key, const std::
   if (!ok) throw UserError::problem(file, key, problem);
 }
 
+/// The model keys a model file decides (its bodies, joints, masses, crutches and so its dimension): beside
+/// model.file they would be ignored, and recorded although they are not what was solved.
+const std::vector<std::string>& keysTheModelFileDecides() {
+  static const std::vector<std::string> keys = {"model.subject",    "model.height",    "model.mass",
+                                                "model.sex",        "model.dimension", "model.crutch_length",
+                                                "model.crutch_mass"};
+  return keys;
+}
+
+bool decidedByTheModelFile(const GaitConfig& c, const std::string& key) {
+  return !c.model.file.empty() &&
+         std::find(keysTheModelFileDecides().begin(), keysTheModelFileDecides().end(), key) !=
+             keysTheModelFileDecides().end();
+}
+
+void rejectWhatTheModelFileDecides(const std::string& file, const std::string& key) {
+  throw UserError::problem(file, key,
+                           "is set, but model.file is set: the model file decides the model (its bodies, "
+                           "joints, masses, crutches and so its dimension); leave " +
+                               key + " out");
+}
+
 /// Body height [m] of the configured subject, or 0 when a model file decides.
 double subjectHeight(const gait::ModelConfig& m) {
   if (!m.file.empty()) return 0.0;
@@ -537,6 +572,10 @@ void validateConfig(const GaitConfig& c, const std::string& file) {
     f.read(*parsed.get("v"), copy, file);
   }
   const gait::ModelConfig& m = c.model;
+  const GaitConfig defaults;
+  for (const Field& f : fields())
+    if (decidedByTheModelFile(c, f.path) && f.write(c) != f.write(defaults))
+      rejectWhatTheModelFileDecides(file, f.path);
   if (m.subject == "custom" && m.file.empty()) {
     check(m.height >= 0.5, file, "model.height",
           "a custom subject needs a height in [0.5, 2.5] m, got " + number(m.height));
@@ -598,6 +637,8 @@ gait::GaitConfig parseConfigToml(const std::string& text, const std::string& sou
   }
   GaitConfig config;
   readTable(table, "", config, source);
+  for (const std::string& key : keysTheModelFileDecides())  // also those given their default value
+    if (decidedByTheModelFile(config, key) && table.at_path(key)) rejectWhatTheModelFileDecides(source, key);
   validateConfig(config, source);
   return config;
 }
@@ -607,7 +648,9 @@ std::string keyOfIpoptOption(const std::string& name) {
                                                           {"max_iter", "solver.max_iterations"},
                                                           {"linear_solver", "solver.linear_solver"},
                                                           {"hessian_approximation", "solver.hessian"},
-                                                          {"print_level", "solver.print_level"}};
+                                                          {"print_level", "solver.print_level"},
+                                                          // no Ipopt option: crutchgait's own
+                                                          {"max_wall_time", "solver.max_wall_time"}};
   const auto it = keys.find(name);
   return it == keys.end() ? "" : it->second;
 }
@@ -620,6 +663,7 @@ std::string configToToml(const GaitConfig& config) {
   std::string out = "# crutchgait configuration (every key; see docs/config.md)\n";
   std::string section;
   for (const Field& f : fields()) {
+    if (decidedByTheModelFile(config, f.path)) continue;  // the model file says what they are
     const size_t dot = f.path.rfind('.');
     const std::string table = f.path.substr(0, dot);
     if (table != section) {

@@ -6,6 +6,7 @@
 #include "crutchgait/gait/solve.hpp"
 #include "crutchgait/nlp/ipopt_solver.hpp"
 #include "crutchgait/run/config_file.hpp"
+#include "crutchgait/run/memory_estimate.hpp"
 #include "crutchgait/run/reserved_folder.hpp"
 #include "crutchgait/run/result_folder.hpp"
 #include "crutchgait/stop_signals.hpp"
@@ -39,15 +40,21 @@ void checkSolverOptions(const gait::GaitConfig& config, const std::string& confi
   try {
     nlp::checkIpoptOptions(gait::ipoptOptionsFor(config));
   } catch (const UserError& e) {
-    const std::string key = e.key() == "ipopt options" ? "solver.ipopt" : configKeyOf(e.key());
-    // An error about one value reads "... expected <expected>"; any other is a problem in words.
-    const std::string text = e.what();
-    const std::string tail = "expected " + e.expected();
-    const bool about_a_value =
-        text.size() >= tail.size() && text.compare(text.size() - tail.size(), tail.size(), tail) == 0;
-    if (about_a_value) throw UserError(config_file, key, e.value(), e.expected());
-    throw UserError::problem(config_file, key, e.expected());
+    throw e.relabeled(config_file, e.key() == "ipopt options" ? "solver.ipopt" : configKeyOf(e.key()));
   }
+}
+
+/// Ipopt's warm_start_init_point = "yes" needs multipliers to start from, which only a solution guess on
+/// the same mesh gives (the solve would refuse it).
+void checkWarmStartOption(const gait::GaitConfig& config, const gait::GaitProblem& problem,
+                          const std::string& config_file) {
+  const auto it = config.solver.ipopt.find("warm_start_init_point");
+  if (it == config.solver.ipopt.end() || problem.warm_start) return;
+  const std::string* value = std::get_if<std::string>(&it->second);
+  if (value && *value == "yes")
+    throw UserError(config_file, "solver.ipopt.warm_start_init_point", "'yes'",
+                    "'no' here: this run has no multipliers to start from (a solution guess on the same "
+                    "mesh gives them)");
 }
 
 /// `config` with its files as absolute paths.
@@ -95,14 +102,27 @@ std::string configFileOf(const std::string& path) {
   return (p.parent_path() / "config.toml").string();
 }
 
-void checkRun(const gait::GaitConfig& config, const std::string& config_file, const std::string& base_dir) {
+std::vector<std::string> checkRun(const gait::GaitConfig& config, const std::string& config_file,
+                                  const std::string& base_dir) {
   checkSolverOptions(config, config_file);
-  gait::buildGaitProblem(config, base_dir);
+  RunRequest request;
+  request.config_file = config_file;
+  stopFileOf(config, request);
+  checkResultDestination(config.output.folder, config.output.overwrite, config_file, "output.folder");
+  const std::unique_ptr<gait::GaitProblem> problem = gait::buildGaitProblem(config, base_dir);
+  checkWarmStartOption(config, *problem, config_file);
+  std::vector<std::string> warnings;
+  const std::string memory = memoryWarning(config, base_dir);
+  if (!memory.empty()) warnings.push_back(memory);
+  return warnings;
 }
 
 RunOutcome runGait(const gait::GaitConfig& config, const RunRequest& request) {
   const StopOnSignals stop_on_signals;
   checkSolverOptions(config, request.config_file);
+  // Before the folder is claimed: an error in a referenced file is reported before any work.
+  const std::string memory = memoryWarning(config, request.base_dir);
+  if (!memory.empty() && request.progress) *request.progress << "warning: " << memory << std::endl;
   gait::GaitSolveOptions options;
   options.base_dir = request.base_dir;
   options.progress = request.progress;
@@ -116,6 +136,7 @@ RunOutcome runGait(const gait::GaitConfig& config, const RunRequest& request) {
                       << (folder.note().empty() ? "" : " (" + folder.note() + ")") << std::endl;
   RunOutcome out;
   out.result = gait::solveGait(withAbsoluteFiles(config, request.base_dir), options);
+  if (!memory.empty()) out.result.warnings.insert(out.result.warnings.begin(), memory);
   if (stopSignal() != 0) recordLateStop(out.result, stopSignalName());
   writeResultFolder(out.result, folder.path());
   out.folder = folder.path();

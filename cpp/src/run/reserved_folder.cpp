@@ -45,12 +45,9 @@ fs::path checkedName(const Origin& origin) {
   return name;
 }
 
-/// Creates the folders above `folder`; an ancestor that is a file, or one that cannot be created, is an
-/// error.
-void createParent(const fs::path& folder, const Origin& origin) {
-  const fs::path parent = folder.parent_path();
-  if (parent.empty()) return;
-  for (fs::path p = parent; !p.empty(); p = p.parent_path()) {
+/// An ancestor of `folder` that is a file is an error (nothing can be created under it).
+void rejectFileAncestor(const fs::path& folder, const Origin& origin) {
+  for (fs::path p = folder.parent_path(); !p.empty(); p = p.parent_path()) {
     std::error_code ec;
     const fs::file_status status = fs::status(p, ec);
     if (fs::exists(status)) {
@@ -60,6 +57,14 @@ void createParent(const fs::path& folder, const Origin& origin) {
     }
     if (p == p.parent_path()) break;
   }
+}
+
+/// Creates the folders above `folder`; an ancestor that is a file, or one that cannot be created, is an
+/// error.
+void createParent(const fs::path& folder, const Origin& origin) {
+  const fs::path parent = folder.parent_path();
+  if (parent.empty()) return;
+  rejectFileAncestor(folder, origin);
   std::error_code ec;
   fs::create_directories(parent, ec);
   if (ec) reject(origin, "a folder that can be created (" + quoted(parent) + ": " + ec.message() + ")");
@@ -123,6 +128,14 @@ bool createReservation(const fs::path& reservation, bool take_over, const Origin
                      std::strerror(write_error) + ")");
 }
 
+[[noreturn]] void rejectForeignFolder(const fs::path& folder, const Origin& origin) {
+  reject(origin, "a result folder to replace (" + quoted(folder) + " holds files but no result.json)");
+}
+
+[[noreturn]] void rejectFile(const fs::path& folder, const Origin& origin) {
+  reject(origin, "a result folder to replace (" + quoted(folder) + " is a file)");
+}
+
 /// The outcome of trying to claim one folder.
 struct Claim {
   bool claimed = false;
@@ -139,7 +152,7 @@ Claim claim(const fs::path& folder, bool overwrite, const Origin& origin) {
     reject(origin, "a folder that can be created (" + quoted(folder) + ": " + std::strerror(errno) + ")");
   std::error_code ec;
   if (!fs::is_directory(folder, ec)) {
-    if (overwrite) reject(origin, "a result folder to replace (" + quoted(folder) + " is a file)");
+    if (overwrite) rejectFile(folder, origin);
     out.why_not = "is a file";
     return out;
   }
@@ -159,7 +172,7 @@ Claim claim(const fs::path& folder, bool overwrite, const Origin& origin) {
   }
   if (!earlier_run_killed && !fs::exists(folder / "result.json")) {
     fs::remove(reservation, ec);
-    reject(origin, "a result folder to replace (" + quoted(folder) + " holds files but no result.json)");
+    rejectForeignFolder(folder, origin);
   }
   removeAllBut(folder, reservation);
   return out;
@@ -184,6 +197,19 @@ ReservedFolder::ReservedFolder(const std::string& requested, bool overwrite, con
     }
     if (k == 1) why_not_requested = c.why_not;
   }
+}
+
+void checkResultDestination(const std::string& requested, bool overwrite, const std::string& file,
+                            const std::string& key) {
+  const Origin origin{file, key, requested};
+  const fs::path folder = checkedName(origin);
+  rejectFileAncestor(folder, origin);
+  std::error_code ec;
+  if (!overwrite || !fs::exists(folder, ec)) return;
+  if (!fs::is_directory(folder, ec)) rejectFile(folder, origin);
+  if (!fs::is_empty(folder, ec) && !fs::exists(folder / "result.json", ec) &&
+      !fs::exists(folder / kReservationFile, ec))
+    rejectForeignFolder(folder, origin);
 }
 
 ReservedFolder::~ReservedFolder() {

@@ -94,6 +94,7 @@ struct SolverConfig {
   std::string hessian = "exact";  ///< exact, limited-memory
   int print_level = 0;            ///< Ipopt print_level; our own progress lines are always printed
   std::string stop_file;          ///< the run stops cleanly when this file appears ("" = none)
+  double max_wall_time = 0.0;     ///< seconds the run's solves may take, every stage included (0 = no limit)
   /// Any further Ipopt option, passed through with its TOML type (string, integer or number).
   std::map<std::string, std::variant<std::string, int, double>> ipopt;
 };

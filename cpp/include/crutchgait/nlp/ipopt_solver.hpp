@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <chrono>
 #include <functional>
 #include <map>
 #include <optional>
@@ -21,6 +22,7 @@ enum class SolveStatus {
   Infeasible,
   MaximumIterations,
   MaximumCpuTime,
+  MaximumWallTime,
   RestorationFailed,
   Interrupted,
   TinyStep,
@@ -99,7 +101,11 @@ struct SolverOptions {
   IpoptOptions ipopt;
   std::ostream* progress = nullptr;  ///< progress lines every `progress_every` iterations
   int progress_every = 1;
-  std::string stop_file;        ///< when this file appears the solve stops ("interrupted")
+  std::string stop_file;  ///< when this file appears the solve stops ("interrupted")
+  /// When this moment passes the solve stops at its next iteration ("wall-time limit reached"). Ipopt
+  /// 3.11.9 has no wall-time option (only max_cpu_time, which counts the CPU time of this process and
+  /// so runs slower than the clock under contention), so the iteration callback enforces it.
+  std::optional<std::chrono::steady_clock::time_point> deadline;
   bool stop_on_signals = true;  ///< SIGINT or SIGTERM during the solve stops it ("interrupted")
   /// Called every iteration; returning false stops the solve ("interrupted").
   std::function<bool(const IterationRecord&)> on_iteration;

@@ -5,6 +5,7 @@
 
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "crutchgait/gait/config.hpp"
 #include "crutchgait/gait/result.hpp"
@@ -34,9 +35,12 @@ struct RunOutcome {
 std::string configFileOf(const std::string& path);
 
 /// What runGait would refuse, found without solving: the problem is built (the model, MTG and guess files
-/// are read) and Ipopt accepts the options and can use the linear solver. A UserError about an Ipopt
-/// option names `config_file` and the configuration key it came from.
-void checkRun(const gait::GaitConfig& config, const std::string& config_file, const std::string& base_dir);
+/// are read), Ipopt accepts the options and can use the linear solver, the stop file does not exist yet
+/// and the configuration's output folder can be a result folder. A UserError about an Ipopt option names
+/// `config_file` and the configuration key it came from. Returns the warnings a run would print before
+/// solving (memoryWarning).
+std::vector<std::string> checkRun(const gait::GaitConfig& config, const std::string& config_file,
+                                  const std::string& base_dir);
 
 /// Claims the result folder (ReservedFolder), solves (gait::solveGait) and writes the folder. The
 /// configuration's files (model.file, guess.file) are recorded as absolute paths, so the folder's

@@ -43,4 +43,10 @@ class ReservedFolder {
   bool created_ = false;
 };
 
+/// What ReservedFolder would refuse about `requested` without claiming or creating anything (for a check
+/// before a run): a name that cannot be a result folder, a parent that is a file and, with `overwrite`, a
+/// file or a folder of files that are no result's.
+void checkResultDestination(const std::string& requested, bool overwrite, const std::string& file,
+                            const std::string& key);
+
 }  // namespace crutchgait::run
