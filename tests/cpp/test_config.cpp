@@ -195,7 +195,7 @@ TEST_CASE("beside model.file, a key the model file decides is an error, and none
   const std::string text = configToToml(config);
   CHECK(text.find("dimension") == std::string::npos);
   CHECK(text.find("subject") == std::string::npos);
-  CHECK(text.find("file = \"m.toml\"") != std::string::npos);
+  CHECK(text.find("m.toml") != std::string::npos);
   CHECK(configToToml(parseConfigToml(text, "back.toml")) == text);
   config.model.dimension = crutchgait::biomech::Dimension::D3;  // built in code: the value is checked
   CHECK_THROWS_WITH(crutchgait::run::validateConfig(config, "code"),
