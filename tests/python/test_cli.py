@@ -139,13 +139,14 @@ def test_misuse_is_one_line_and_exit_2(args, fragment, result_dir, tmp_path):
 def test_a_failure_that_is_no_user_error_is_one_line_and_exit_3(tmp_path, monkeypatch, capsys):
     """An engine error that is not the user's mistake (a std::exception other than UserError reaches Python
     as RuntimeError or ValueError) is reported as a failure, never as a traceback."""
-    import crutchgait.solve
+    import importlib
+
     from crutchgait.cli import main
 
     def broken(*_args, **_kwargs):
         raise RuntimeError("the engine broke")
 
-    monkeypatch.setattr(crutchgait.solve, "check", broken)
+    monkeypatch.setattr(importlib.import_module("crutchgait.solve"), "check", broken)
     config = tmp_path / "run.toml"
     config.write_text("")
     assert main(["check", str(config)]) == 3
