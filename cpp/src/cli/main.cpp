@@ -11,8 +11,9 @@
 // found), 2 user error (arguments, configuration, a result folder that cannot be used: reported before any
 // work), 3 no success: the solver did not converge, converged to a result that fails a physics check, or the
 // run was interrupted (SIGINT, SIGTERM or the stop file: the folder is written from the current iterate
-// with status "interrupted"; a second signal ends the program at once). With 0 and 3 the result folder is
-// written, with its status.
+// with status "interrupted"; a second signal ends the program at once) or reached solver.max_wall_time
+// (status "wall-time limit reached"). With 0 and 3 the result folder is written, with its status. An
+// error that is no mistake of the user is one line "failed: ..." with exit code 3 too.
 #include <cstring>
 #include <filesystem>
 #include <iostream>
@@ -65,6 +66,11 @@ int userError(const std::string& message) {
   return kUserError;
 }
 
+/// A mistake in the arguments, in one line that points to the usage.
+std::string usage(const std::string& mistake) {
+  return mistake + " (see crutchgait-solve --help)";
+}
+
 std::string baseDir(const std::string& config_path) {
   const std::filesystem::path parent = std::filesystem::path(config_path).parent_path();
   return parent.empty() ? "." : parent.string();
@@ -96,10 +102,12 @@ int solve(Options options) {
 int check(const Options& options) {
   const std::string path = crutchgait::run::configFileOf(options.config);
   const auto config = readConfig(path, options.overrides);
-  crutchgait::run::checkRun(config, path, baseDir(path));
+  for (const std::string& w : crutchgait::run::checkRun(config, path, baseDir(path)))
+    std::cout << "warning: " << w << "\n";
   std::cout << "OK: " << path << " (" << crutchgait::gait::nameOf(config.gait.pattern) << ", "
             << crutchgait::gait::nameOf(config.actuation.type) << ", "
-            << crutchgait::gait::nameOf(config.model.dimension) << ")\n";
+            << (config.model.file.empty() ? crutchgait::gait::nameOf(config.model.dimension) : config.model.file)
+            << ")\n";
   return 0;
 }
 
@@ -129,14 +137,14 @@ Options parseOptions(const std::vector<std::string>& args, size_t first, bool ch
     } else if (!checking && (a == "--verbose" || a == "-v")) {
       o.verbose = true;
     } else if (!a.empty() && a[0] == '-') {
-      throw ArgumentError("unknown option '" + a + "'" + (checking ? " for --check" : "") + "\n" + kUsage);
+      throw ArgumentError(usage("unknown option '" + a + "'" + (checking ? " for --check" : "")));
     } else if (o.config.empty()) {
       o.config = a;
     } else {
       throw ArgumentError("more than one CONFIG given ('" + o.config + "', '" + a + "')");
     }
   }
-  if (o.config.empty()) throw ArgumentError(std::string("no configuration given\n") + kUsage);
+  if (o.config.empty()) throw ArgumentError(usage("no configuration given"));
   if (o.quiet && o.verbose) throw ArgumentError("--quiet and --verbose: give one of them");
   return o;
 }
@@ -149,13 +157,13 @@ int diagnose(const std::vector<std::string>& args) {
     if (args[i] == "--derivatives")
       options.derivatives = true;
     else if (!args[i].empty() && args[i][0] == '-')
-      return userError("unknown option '" + args[i] + "' for --diagnose\n" + kUsage);
+      return userError(usage("unknown option '" + args[i] + "' for --diagnose"));
     else if (path.empty())
       path = args[i];
     else
       return userError("--diagnose takes one RESULT_OR_CONFIG ('" + path + "', '" + args[i] + "' given)");
   }
-  if (path.empty()) return userError(std::string("--diagnose needs a RESULT_OR_CONFIG\n") + kUsage);
+  if (path.empty()) return userError(usage("--diagnose needs a RESULT_OR_CONFIG"));
   std::cout << crutchgait::run::diagnose(path, options).format();
   return 0;
 }
@@ -165,7 +173,7 @@ int diagnose(const std::vector<std::string>& args) {
 int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 1, argv + argc);
   try {
-    if (args.empty()) return userError(std::string("no configuration given\n") + kUsage);
+    if (args.empty()) return userError(usage("no configuration given"));
     if (args[0] == "--help" || args[0] == "-h") {
       std::cout << kUsage;
       return 0;
@@ -177,8 +185,7 @@ int main(int argc, char** argv) {
     if (args[0] == "--check") return check(parseOptions(args, 1, true));
     if (args[0] == "--diagnose") return diagnose(args);
     if (args[0] == "--write-reference-models") {
-      if (args.size() != 2)
-        return userError(std::string("--write-reference-models takes one DIR\n") + kUsage);
+      if (args.size() != 2) return userError(usage("--write-reference-models takes one DIR"));
       crutchgait::io::writeReferenceModels(args[1]);
       return 0;
     }
@@ -187,8 +194,8 @@ int main(int argc, char** argv) {
     return userError(e.what());
   } catch (const crutchgait::UserError& e) {
     return userError(e.what());
-  } catch (const std::exception& e) {
-    std::cerr << "crutchgait-solve: error: " << e.what() << "\n";
-    return 1;
+  } catch (const std::exception& e) {  // not the user's mistake: a failure, reported as one (no result)
+    std::cerr << "crutchgait-solve: failed: " << e.what() << "\n";
+    return kSolverFailure;
   }
 }
