@@ -106,7 +106,8 @@ int check(const Options& options) {
     std::cout << "warning: " << w << "\n";
   std::cout << "OK: " << path << " (" << crutchgait::gait::nameOf(config.gait.pattern) << ", "
             << crutchgait::gait::nameOf(config.actuation.type) << ", "
-            << (config.model.file.empty() ? crutchgait::gait::nameOf(config.model.dimension) : config.model.file)
+            << (config.model.file.empty() ? crutchgait::gait::nameOf(config.model.dimension)
+                                          : config.model.file)
             << ")\n";
   return 0;
 }

@@ -75,6 +75,40 @@ void checksLines(std::ostream& out, const Json& checks) {
         << " > " << num(c, "limit", "%.3g") << " (" << c.value("meaning", "") << ")\n";
 }
 
+/// The mesh refinement's passes and the largest mesh error, where it is.
+void meshLines(std::ostream& out, const Json& d) {
+  const Json mesh = d.value("mesh", Json());
+  if (mesh.is_object()) {
+    const Json passes = mesh.value("refinement", Json::object()).value("passes", Json::array());
+    if (passes.size() > 1) {
+      out << "mesh refinement (" << mesh["refinement"].value("stop_reason", "") << "):";
+      const char* separator = " ";
+      for (const Json& p : passes) {
+        out << separator << p.value("intervals", 0) << " intervals " << p.value("iterations", 0)
+            << " it. error " << num(p, "max_error", "%.2g");
+        separator = "; ";
+      }
+      out << "\n";
+    }
+  }
+  const Json error = d.value("mesh_error", Json());
+  if (!error.is_object()) return;
+  const int worst = error.value("worst_interval", 0);
+  const Json intervals = error.value("intervals", Json::array());
+  const double duration = d.value("duration_s", 0.0);
+  out << "mesh error: largest " << num(error, "max_relative_error", "%.2g") << " (relative) in interval "
+      << worst;
+  if (worst < static_cast<int>(intervals.size()) && duration > 0.0) {
+    const Json& k = intervals[worst];
+    char where[64];
+    std::snprintf(where, sizeof where, ", %.1f-%.1f %% of the cycle",
+                  100.0 * k.value("t_start_s", 0.0) / duration, 100.0 * k.value("t_end_s", 0.0) / duration);
+    out << where;
+  }
+  out << ", " << error.value("worst_state", "") << " off by " << num(error, "worst_absolute_error", "%.3g")
+      << " (rad, m, or per s)\n";
+}
+
 }  // namespace
 
 std::string runSummary(const Json& d, const std::string& folder) {
@@ -86,6 +120,7 @@ std::string runSummary(const Json& d, const std::string& folder) {
   objectiveLine(out, d);
   peaksLine(out, d.value("peaks", Json::object()));
   checksLines(out, d.value("physics_checks", Json::array()));
+  meshLines(out, d);
   for (const Json& w : d.value("warnings", Json::array())) out << "warning: " << w.get<std::string>() << "\n";
   const Json not_written = d.value("not_written", Json::array());
   if (!not_written.empty()) {
