@@ -65,9 +65,9 @@ case "$job" in
     ctest --test-dir "$build_dir" --output-on-failure -j 2
     echo "== Python tests (pytest)"
     (cd "$root" && "$py" -m pytest -q "$@")
-    # Under the sanitizers, all but the four tests that solve whole gait cycles with Ipopt (they run above,
+    # Under the sanitizers, all but the three tests that solve whole gait cycles with Ipopt (they run above,
     # unsanitized; sanitized they would add minutes to CI for code the other tests already cover).
-    bash "$root/scripts/sanitized_tests.sh" -E "^(test_gait_solve|test_gait_warm_start|test_activation_dynamics|test_gait_mesh_error)$"
+    bash "$root/scripts/sanitized_tests.sh" -E "^(test_gait_solve|test_gait_warm_start|test_activation_dynamics)$"
     ;;
   bench)
     if [ -f "$root/scripts/requirements-bench.txt" ]; then
