@@ -19,20 +19,10 @@ using transcription::Transcription;
 
 namespace {
 
-/// x' = v, v' = u, rest to rest in unit time with minimum effort: well posed, no warnings.
+/// x' = v, v' = u, rest to rest in unit time with minimum effort: well posed, no warnings (the
+/// verification suite's min_energy problem).
 ocp::Problem restToRest() {
-  ocp::Problem p;
-  ocp::Phase& ph = p.addPhase("main");
-  ph.setFinalTime(Bounds::fixed(1.0));
-  ph.addState("x", {-10, 10}, Bounds::fixed(0), Bounds::fixed(1));
-  ph.addState("v", {-10, 10}, Bounds::fixed(0), Bounds::fixed(0));
-  ph.addControl("u", {-50, 50});
-  ph.setDynamics([](const auto& in, auto& xdot) {
-    xdot[0] = in.x[1];
-    xdot[1] = in.u[0];
-  });
-  ph.addIntegral("effort", [](const auto& in) { return 0.5 * in.u[0] * in.u[0]; });
-  return p;
+  return testing::makeTestProblem("min_energy").problem;
 }
 
 std::string tapingError(const ocp::Problem& p) {

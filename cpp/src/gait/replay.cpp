@@ -4,34 +4,12 @@
 #include <limits>
 
 #include "crutchgait/gait/physical_dynamics.hpp"
-#include "crutchgait/transcription/lgr.hpp"
 
 namespace crutchgait::gait {
 
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-/// The control at time t of the whole cycle: the polynomial of the interval containing t.
-struct ControlPolynomials {
-  const nlp::PhaseSolution& phase;
-  std::vector<transcription::LgrPoints> lgr;
-  std::vector<int> first;
-  explicit ControlPolynomials(const nlp::PhaseSolution& p) : phase(p) {
-    for (int k = 0, f = 0; k < p.mesh.intervals(); f += p.mesh.degrees[k], ++k) {
-      lgr.push_back(transcription::lgrPoints(p.mesh.degrees[k]));
-      first.push_back(f);
-    }
-  }
-  Eigen::VectorXd at(int k, double t) const {
-    const double span = phase.tf - phase.t0;
-    const double a = phase.t0 + span * phase.mesh.breaks[k], b = phase.t0 + span * phase.mesh.breaks[k + 1];
-    return transcription::lagrangeInterpolate(lgr[k].points,
-                                              phase.controls.middleRows(first[k], phase.mesh.degrees[k]),
-                                              2.0 * (t - a) / (b - a) - 1.0)
-        .transpose();
-  }
-};
 
 }  // namespace
 
@@ -43,26 +21,17 @@ CycleReplay replayCycle(const GaitProblem& g, const nlp::OcpResult& result) {
   for (const auto& c : g.model->coordinates()) r.coordinates.push_back(c.name);
   r.q = r.qd = Eigen::MatrixXd::Constant(nodes, nq, kNaN);
   r.q_solution = phase.states.middleCols(g.layout.q, nq);
-  r.intervals = meshErrors(g, result);
-
   const auto dynamics =
       physicalDynamics(g, phase.states.row(0).transpose(), phase.controls.row(0).transpose());
-  const ControlPolynomials controls(phase);
+  r.intervals = nlp::intervalErrors(phase, dynamics, meshErrorOptions(g));
   Eigen::VectorXd x = phase.states.row(0).transpose();
   r.q.row(0) = x.segment(g.layout.q, nq).transpose();
   r.qd.row(0) = x.segment(g.layout.qd, nq).transpose();
   numerics::OdeOptions options;
   for (int k = 0, node = 0; k < phase.mesh.intervals() && r.failure.empty();
        node += phase.mesh.degrees[k], ++k) {
-    Eigen::VectorXd u;
-    const numerics::OdeFunction f = [&](double t, const Eigen::VectorXd& y, Eigen::VectorXd& ydot) {
-      u = controls.at(k, t);
-      dynamics(t, y, u, ydot);
-    };
-    std::vector<double> outputs;
-    for (int j = 1; j <= phase.mesh.degrees[k]; ++j) outputs.push_back(phase.time[node + j]);
     numerics::OdeStatistics stats;
-    const Eigen::MatrixXd y = numerics::integrate(f, phase.time[node], x, outputs, options, stats);
+    const Eigen::MatrixXd y = nlp::integrateInterval(phase, k, x, dynamics, options, stats);
     r.integrator_steps += stats.steps;
     r.failure = stats.failure;
     for (int j = 1; j <= phase.mesh.degrees[k]; ++j) {

@@ -235,13 +235,14 @@ MeshEstimate estimateMeshError(const GaitProblem& problem, bool refine, const nl
       out.errors = meshErrors(problem, ocp);
       return out;
     }
-    const auto dynamics = [&problem](const nlp::OcpResult& r) {
-      const nlp::PhaseSolution& p = r.phases.at(0);
-      return physicalDynamics(problem, p.states.row(0).transpose(), p.controls.row(0).transpose());
-    };
+    // The model's dynamics do not depend on the mesh: one tape serves every pass.
+    const nlp::PhaseSolution& first = ocp.phases[0];
+    const nlp::StateDerivative dynamics =
+        physicalDynamics(problem, first.states.row(0).transpose(), first.controls.row(0).transpose());
+    const auto dynamics_for = [&dynamics](const nlp::OcpResult&) { return dynamics; };
     nlp::RefinedSolution refined =
-        nlp::refineSolution(problem.ocp, std::move(ocp), dynamics, solve, refinementOptionsOf(problem.config),
-                            meshErrorOptions(problem));
+        nlp::refineSolution(problem.ocp, std::move(ocp), dynamics_for, solve,
+                            refinementOptionsOf(problem.config), meshErrorOptions(problem));
     ocp = std::move(refined.result);
     out.errors = std::move(refined.errors);
     out.passes = std::move(refined.passes);

@@ -13,24 +13,23 @@ namespace crutchgait::nlp {
 
 namespace {
 
-struct Interval {
-  int index, first_node, degree;
-  double t_start, t_end;
-  transcription::LgrPoints lgr;
-  double timeAt(double tau) const { return t_start + 0.5 * (tau + 1.0) * (t_end - t_start); }
-  double tauAt(double t) const { return 2.0 * (t - t_start) / (t_end - t_start) - 1.0; }
-};
+int firstNode(const transcription::Mesh& mesh, int interval) {
+  int first = 0;
+  for (int k = 0; k < interval; ++k) first += mesh.degrees[k];
+  return first;
+}
 
-IntervalError compare(const Interval& k, const PhaseSolution& phase, const Eigen::MatrixXd& integrated,
+IntervalError compare(const PhaseSolution& phase, int k, const Eigen::MatrixXd& integrated,
                       const std::vector<int>& states, const Eigen::VectorXd& magnitude) {
+  const int first = firstNode(phase.mesh, k), degree = phase.mesh.degrees[k];
   IntervalError e;
-  e.interval = k.index;
-  e.t_start = k.t_start;
-  e.t_end = k.t_end;
-  e.degree = k.degree;
-  for (int j = 1; j <= k.degree; ++j)
+  e.interval = k;
+  e.t_start = phase.time[first];
+  e.t_end = phase.time[first + degree];
+  e.degree = degree;
+  for (int j = 1; j <= degree; ++j)
     for (int i : states) {
-      const double difference = std::abs(integrated(i, j - 1) - phase.states(k.first_node + j, i));
+      const double difference = std::abs(integrated(i, j - 1) - phase.states(first + j, i));
       const double relative =
           std::isfinite(difference) ? difference / magnitude[i] : std::numeric_limits<double>::infinity();
       if (relative > e.relative_error || e.worst_state.empty()) {
@@ -42,32 +41,25 @@ IntervalError compare(const Interval& k, const PhaseSolution& phase, const Eigen
   return e;
 }
 
-IntervalError integrateInterval(const Interval& k, const PhaseSolution& phase,
-                                const StateDerivative& dynamics, const IntervalErrorOptions& options,
-                                const std::vector<int>& states, const Eigen::VectorXd& magnitude) {
-  const Eigen::MatrixXd controls = phase.controls.middleRows(k.first_node, k.degree);
+}  // namespace
+
+Eigen::MatrixXd integrateInterval(const PhaseSolution& phase, int k, const Eigen::VectorXd& start,
+                                  const StateDerivative& dynamics, const numerics::OdeOptions& options,
+                                  numerics::OdeStatistics& statistics) {
+  const int first = firstNode(phase.mesh, k), degree = phase.mesh.degrees[k];
+  const transcription::LgrPoints lgr = transcription::lgrPoints(degree);
+  const Eigen::MatrixXd controls = phase.controls.middleRows(first, degree);
+  const double t_start = phase.time[first], t_end = phase.time[first + degree];
   Eigen::VectorXd u;
   const numerics::OdeFunction f = [&](double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) {
-    u = controls.cols() == 0
-            ? Eigen::VectorXd()
-            : Eigen::VectorXd(
-                  transcription::lagrangeInterpolate(k.lgr.points, controls, k.tauAt(t)).transpose());
+    const double tau = 2.0 * (t - t_start) / (t_end - t_start) - 1.0;
+    if (controls.cols() > 0) u = transcription::lagrangeInterpolate(lgr.points, controls, tau).transpose();
     dynamics(t, x, u, xdot);
   };
   std::vector<double> outputs;
-  for (int j = 1; j <= k.degree; ++j) outputs.push_back(k.timeAt(k.lgr.support[j]));
-  numerics::OdeStatistics statistics;
-  const Eigen::VectorXd start = phase.states.row(k.first_node).transpose();
-  const Eigen::MatrixXd integrated =
-      numerics::integrate(f, k.t_start, start, outputs, options.integrator, statistics);
-  IntervalError e = compare(k, phase, integrated, states, magnitude);
-  e.integrator_steps = statistics.steps;
-  e.failure = statistics.failure;
-  if (!e.failure.empty()) e.relative_error = std::numeric_limits<double>::infinity();
-  return e;
+  for (int j = 1; j <= degree; ++j) outputs.push_back(phase.time[first + j]);
+  return numerics::integrate(f, t_start, start, outputs, options, statistics);
 }
-
-}  // namespace
 
 std::vector<IntervalError> intervalErrors(const PhaseSolution& phase, const StateDerivative& dynamics,
                                           const IntervalErrorOptions& options) {
@@ -77,16 +69,15 @@ std::vector<IntervalError> intervalErrors(const PhaseSolution& phase, const Stat
     for (int i = 0; i < nx; ++i) states.push_back(i);
   const Eigen::VectorXd magnitude = 1.0 + phase.states.cwiseAbs().colwise().maxCoeff().transpose().array();
   std::vector<IntervalError> errors;
-  const double span = phase.tf - phase.t0;
   for (int k = 0, first = 0; k < phase.mesh.intervals(); first += phase.mesh.degrees[k], ++k) {
-    const int degree = phase.mesh.degrees[k];
-    const Interval interval{k,
-                            first,
-                            degree,
-                            phase.t0 + span * phase.mesh.breaks[k],
-                            phase.t0 + span * phase.mesh.breaks[k + 1],
-                            transcription::lgrPoints(degree)};
-    errors.push_back(integrateInterval(interval, phase, dynamics, options, states, magnitude));
+    numerics::OdeStatistics statistics;
+    const Eigen::MatrixXd integrated = integrateInterval(phase, k, phase.states.row(first).transpose(),
+                                                         dynamics, options.integrator, statistics);
+    IntervalError e = compare(phase, k, integrated, states, magnitude);
+    e.integrator_steps = statistics.steps;
+    e.failure = statistics.failure;
+    if (!e.failure.empty()) e.relative_error = std::numeric_limits<double>::infinity();
+    errors.push_back(std::move(e));
   }
   return errors;
 }

@@ -37,7 +37,14 @@ struct IntervalErrorOptions {
   numerics::OdeOptions integrator;
 };
 
-/// Every interval of `phase`, in order.
+/// The states integrated across interval `k` of `phase` from `start` (at the interval's first node) under
+/// the interval's control polynomial: one column per later node of the interval (1..N), NaN past a failure
+/// (`statistics` says why, as numerics::integrate).
+Eigen::MatrixXd integrateInterval(const PhaseSolution& phase, int k, const Eigen::VectorXd& start,
+                                  const StateDerivative& dynamics, const numerics::OdeOptions& options,
+                                  numerics::OdeStatistics& statistics);
+
+/// Every interval of `phase`, in order, each integrated from its own collocation state.
 std::vector<IntervalError> intervalErrors(const PhaseSolution& phase, const StateDerivative& dynamics,
                                           const IntervalErrorOptions& options = {});
 
