@@ -202,6 +202,13 @@ class Result:
         return _core.GaitPhysics.of_folder(str(self.path))
 
     @property
+    def weight_bearing(self) -> dict[str, dict]:
+        """Per contact (foot_r, crutch_l, ...): its `role`, `peak_bw`, `mean_stance_bw` (mean vertical force
+        while its load exceeds 0.05 BW), `stance_percent`, `impulse_bw_s` and `impulse_share` (of all
+        contacts' vertical impulse); empty for results written before it existed."""
+        return {k: dict(v) for k, v in self.metadata.get("weight_bearing", {}).items()}
+
+    @property
     def objective(self) -> float:
         return float(self.metadata["objective"])
 

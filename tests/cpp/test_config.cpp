@@ -94,7 +94,7 @@ TEST_CASE("each kind of mistake gives its exact error") {
        "'intervals', 'max_intervals', 'max_passes', 'refine', 'tolerance'"},
       {"[objective]\nzzz = 1.0\n",
        "run.toml: objective.zzz: unknown key; valid keys here: 'accelerations', 'effort', 'foot_slip', "
-       "'grf_rate', 'jerk', 'joint_power', 'residuals'"},
+       "'grf_rate', 'jerk', 'joint_power', 'protection', 'residuals'"},
       // wrong types
       {"[gait]\nstride = \"long\"\n", "run.toml: gait.stride: value 'long': expected a number"},
       {"[mesh]\nintervals = 50.5\n", "run.toml: mesh.intervals: value 50.5: expected an integer"},
@@ -115,7 +115,8 @@ TEST_CASE("each kind of mistake gives its exact error") {
        "run.toml: solver.ipopt.acceptable_iter: value 10000000000: expected an integer in [-2147483648, "
        "2147483647] (Ipopt's int)"},
       {"[actuation]\ntype = \"mtg\"\nweakness = 0.5\n",
-       "run.toml: actuation.weakness: value 0.5: expected a table of generator = factor"},
+       "run.toml: actuation.weakness: value 0.5: expected a table of muscle group or generator name = scale "
+       "factor > 0"},
       // values out of range or not among the choices
       {"[gait]\nspeed = 0.0\n", "run.toml: gait.speed: value 0.0: expected a number in [0.05, 3.0]"},
       {"[gait]\nstride = -1\n", "run.toml: gait.stride: value -1.0: expected a number in [0.1, 3.0]"},
@@ -158,10 +159,9 @@ TEST_CASE("each kind of mistake gives its exact error") {
       {"[guess]\ntype = \"solution\"\n", "run.toml: guess.file: guess.type 'solution' needs a file"},
       {"[guess]\nfile = \"old/result.json\"\n",
        "run.toml: guess.file: is set, but guess.type is 'parametric' (which uses no file)"},
-      {"[actuation]\n[actuation.weakness]\nhip_flexion_l = 0.5\n",
-       "run.toml: actuation.weakness: is set, but actuation.type is 'torque_tau': weakness scales MTG "
-       "generators "
-       "(use mtg)"},
+      {"[actuation]\ntype = \"mtg\"\n[actuation.joint_max_torque]\nknee_angle_l = 50.0\n",
+       "run.toml: actuation.joint_max_torque: is set, but actuation.type is 'mtg': an MTG's capacity comes "
+       "from its parameter set (scale it with actuation.weakness)"},
       {"[model]\nsubject = \"giant\"\n",
        "run.toml: model.subject: value 'giant': expected one of 'female_160cm_60kg', "
        "'male_185cm_80kg', "

@@ -159,7 +159,27 @@ CONFIGURATIONS = [
     _config("guess_motion_without_file", '[guess]\ntype = "motion"\n', "guess.file"),
     _config("guess_file_with_parametric", '[guess]\nfile = "walk.mot"\n', "guess.file"),
     _config("guess_type_unknown", '[guess]\ntype = "random"\n', "guess.type"),
-    _config("weakness_with_torques", "[actuation.weakness]\nknee_extension_r = 0.5\n", "actuation.weakness"),
+    _config(
+        "weakness_unknown_name_with_torques",
+        "[actuation.weakness]\nknee_extention_r = 0.5\n",
+        "actuation.weakness.knee_extention_r",
+        "knee_extension_r",
+    ),
+    _config(
+        "joint_max_torque_with_mtg",
+        '[actuation]\ntype = "mtg"\n[actuation.joint_max_torque]\nknee_angle_r = 60.0\n',
+        "actuation.joint_max_torque",
+    ),
+    _config(
+        "joint_max_torque_unknown_coordinate",
+        "[actuation.joint_max_torque]\nknee_r = 60.0\n",
+        "actuation.joint_max_torque.knee_r",
+    ),
+    _config(
+        "joint_max_torque_zero",
+        "[actuation.joint_max_torque]\nknee_angle_r = 0.0\n",
+        "actuation.joint_max_torque.knee_angle_r",
+    ),
 ]
 
 CONFIG_FILES = [

@@ -33,7 +33,9 @@ const std::vector<Choice<WeightBearingMode>>& choicesOf<WeightBearingMode>() {
   static const std::vector<Choice<WeightBearingMode>> table = {
       {WeightBearingMode::Bounded, "bounded",
        "the injured foot and the crutches within the configured limits"},
-      {WeightBearingMode::Free, "free", "only wide physical bounds: the solver decides the weight bearing"}};
+      {WeightBearingMode::Free, "free",
+       "wide physical bounds (3 BW) and the protection term: the injured foot's load is predicted from the "
+       "patient's strength and tolerated load"}};
   return table;
 }
 

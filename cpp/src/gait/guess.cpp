@@ -193,6 +193,10 @@ ocp::Guess guessFromMotion(const GaitProblem& g, const CycleMotion& motion) {
   t.tau.resize(n, na);
   multibody::Data<double> data(m);
   ContactState<double> contact;
+  const double max_torque = g.config.actuation.max_torque;
+  const std::vector<ocp::Bounds> torque_bounds = g.config.actuation.type == Actuation::Mtg
+                                                     ? std::vector<ocp::Bounds>(na, {-max_torque, max_torque})
+                                                     : idealTorqueBounds(g.config, m);
   for (int k = 0; k < n; ++k) {
     const Eigen::VectorXd q = motion.q.row(k).transpose(), v = t.qd.row(k).transpose();
     multibody::forwardKinematics<double>(m, data, q, v, Eigen::VectorXd::Zero(m.nq()));
@@ -205,8 +209,7 @@ ocp::Guess guessFromMotion(const GaitProblem& g, const CycleMotion& motion) {
     const Eigen::VectorXd tau =
         multibody::inverseDynamics<double>(m, data, q, v, t.qdd.row(k).transpose(), contact.external);
     for (int a = 0; a < na; ++a)
-      t.tau(k, a) =
-          std::clamp(tau[g.actuated[a]], -g.config.actuation.max_torque, g.config.actuation.max_torque);
+      t.tau(k, a) = std::clamp(tau[g.actuated[a]], torque_bounds[a].lower, torque_bounds[a].upper);
     for (int r = 0; r < nr; ++r) residual(k, r) = tau[g.root[r]];
   }
   const Eigen::MatrixXd grf_rate = cyclicDerivative(grf, g.duration, Eigen::RowVectorXd::Zero(nc));

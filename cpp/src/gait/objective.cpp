@@ -76,6 +76,24 @@ AD footSlip(const GaitProblem& g, const NodeContext& n) {
   return sum;
 }
 
+/// Smoothing of the injured foot's load above its tolerated level [body weights].
+constexpr double kExcessLoadSmoothingBw = 0.01;
+
+/// The injured foot's vertical load above the patient's tolerated load, in body weights, squared: the
+/// protective unloading of a painful or healing limb, which a patient trades against the effort of loading
+/// the arms (free weight bearing). Zero below the tolerated load, so it predicts, not prescribes, the load.
+AD protection(const GaitProblem& g, const NodeContext& n) {
+  AD sum(0);
+  const double tolerated = g.config.weight_bearing.tolerated_load;
+  for (size_t c = 0; c < g.contacts.contacts.size(); ++c) {
+    if (g.contacts.contacts[c].role != ContactRole::Injured) continue;
+    const AD excess = biomech::smooth::positivePart(n.contact.resultant[c].y() / g.body_weight - tolerated,
+                                                    kExcessLoadSmoothingBw);
+    sum += excess * excess;
+  }
+  return sum;
+}
+
 }  // namespace
 
 std::vector<ObjectiveTerm> objectiveTerms(const GaitProblem& problem) {
@@ -89,6 +107,8 @@ std::vector<ObjectiveTerm> objectiveTerms(const GaitProblem& problem) {
       {"jerk", w.jerk, true, [g](const NodeContext& n) { return jerk(*g, n); }},
       {"joint_power", w.joint_power, true, [g](const NodeContext& n) { return jointPower(*g, n); }},
       {"foot_slip", w.foot_slip, true, [g](const NodeContext& n) { return footSlip(*g, n); }},
+      {"protection", problem.config.weight_bearing.mode == WeightBearingMode::Free ? w.protection : 0.0, true,
+       [g](const NodeContext& n) { return protection(*g, n); }},
   };
 }
 

@@ -6,9 +6,11 @@
 #include <stdexcept>
 
 #include "crutchgait/biomech/human_model.hpp"
+#include "crutchgait/gait/actuation/mtg.hpp"
 #include "crutchgait/gait/constraints.hpp"
 #include "crutchgait/gait/guess.hpp"
 #include "crutchgait/gait/objective.hpp"
+#include "crutchgait/io/closest_name.hpp"
 #include "crutchgait/io/model_file.hpp"
 #include "crutchgait/multibody.hpp"
 #include "crutchgait/user_error.hpp"
@@ -230,12 +232,13 @@ ActuationSetup actuationSetupFor(const GaitProblem& g) {
   for (const auto& c : g.model->coordinates()) s.coordinates.push_back(c.name);
   s.actuated = g.actuated;
   s.torque_scale = g.torque_scale;
-  s.max_torque = g.config.actuation.max_torque;
   s.activation_dynamics = g.config.actuation.activation_dynamics;
-  if (g.config.actuation.type == Actuation::Mtg)
+  if (g.config.actuation.type == Actuation::Mtg) {
     s.mtg = mtgPairsFor(g.config, *g.model, g.actuated, g.body_weight / -g.model->gravity().y());
-  else
+  } else {
     s.passive = passiveJointsFor(g.config, actuatedNames(s));
+    s.torque_bounds = idealTorqueBounds(g.config, *g.model);
+  }
   return s;
 }
 
@@ -267,11 +270,36 @@ std::vector<int> actuatedCoordinates(const multibody::Model& model) {
   return out;
 }
 
+std::vector<Bounds> idealTorqueBounds(const GaitConfig& config, const multibody::Model& model) {
+  const std::vector<int> actuated = actuatedCoordinates(model);
+  std::vector<std::string> names;
+  for (int i : actuated) names.push_back(model.coordinates()[i].name);
+  for (const auto& [name, bound] : config.actuation.joint_max_torque)
+    if (std::find(names.begin(), names.end(), name) == names.end()) {
+      const auto closest = io::closestName(name, names);
+      throw UserError("", "actuation.joint_max_torque." + name, "'" + name + "'",
+                      "an actuated coordinate of this model such as '" + names.front() + "'" +
+                          (closest ? " (did you mean '" + *closest + "'?)" : ""));
+    }
+  // The weakness of a direction is that of the MTG generator that would drive it.
+  const std::vector<biomech::MtgPair> pairs = mtgPairsFor(config, model, actuated, bodyMass(model));
+  std::vector<Bounds> bounds;
+  for (size_t k = 0; k < actuated.size(); ++k) {
+    const auto own = config.actuation.joint_max_torque.find(names[k]);
+    const double bound =
+        own == config.actuation.joint_max_torque.end() ? config.actuation.max_torque : own->second;
+    bounds.push_back({-bound * pairs[k].negative.strength_scale, bound * pairs[k].positive.strength_scale});
+  }
+  return bounds;
+}
+
 std::vector<double> actuatedTorqueBounds(const GaitConfig& config, const multibody::Model& model) {
   const std::vector<int> actuated = actuatedCoordinates(model);
-  if (config.actuation.type != Actuation::Mtg)
-    return std::vector<double>(actuated.size(), config.actuation.max_torque);
   std::vector<double> bounds;
+  if (config.actuation.type != Actuation::Mtg) {
+    for (const Bounds& b : idealTorqueBounds(config, model)) bounds.push_back(std::max(-b.lower, b.upper));
+    return bounds;
+  }
   for (const biomech::MtgPair& pair : mtgPairsFor(config, model, actuated, bodyMass(model)))
     bounds.push_back(std::max(pair.positive.tau_max * pair.positive.strength_scale,
                               pair.negative.tau_max * pair.negative.strength_scale));

@@ -167,29 +167,28 @@ Field choiceField(std::string path, Access ref, std::string doc) {
           [=](const GaitConfig& c) { return quoted(gait::nameOf(ref(c))); }};
 }
 
-Field weaknessField() {
-  const std::string path = "actuation.weakness";
+/// A table of names, each with a positive number (weakness factors, per-joint torque bounds); the names are
+/// checked against the model when the problem is built.
+template <class Access>
+Field namedNumbersField(std::string path, Access ref, std::string expected, std::string doc) {
   return {path,
           "table",
-          "muscle group or generator name = scale factor > 0",
-          "Patient weakness: scales the maximum active torque of MTG generators, named by muscle group "
-          "(<joint>_<direction>_<side>: knee_extension_r = 0.5, hip_abduction_l, ankle_plantarflexion_r, "
-          "shoulder_flexion_r, back_extension) or by generator (\"knee_angle_r:extension\" = 0.5, quoted); "
-          "`crutchgait info` lists both for a model.",
+          expected,
+          doc,
           [=](const toml::node& node, GaitConfig& c, const std::string& file) {
             const toml::table* t = node.as_table();
-            if (!t) wrongType(file, path, "a table of generator = factor", node);
+            if (!t) wrongType(file, path, "a table of " + expected, node);
             for (const auto& [key, value] : *t) {
               const std::string at = path + "." + std::string(key.str());
               if (!value.is_number()) wrongType(file, at, "a number > 0", value);
-              const double f = value.value<double>().value();
+              const double f = value.template value<double>().value();
               if (!(f > 0.0) || !std::isfinite(f)) throw UserError(file, at, number(f), "a number > 0");
-              c.actuation.weakness[std::string(key.str())] = f;
+              ref(c)[std::string(key.str())] = f;
             }
           },
-          [](const GaitConfig& c) {
+          [=](const GaitConfig& c) {
             std::string out = "{";
-            for (const auto& [k, v] : c.actuation.weakness)
+            for (const auto& [k, v] : ref(c))
               out += (out.size() > 1 ? ", " : " ") + tomlKey(k) + " = " + number(v);
             return out + (out.size() > 1 ? " }" : "}");
           }};
@@ -331,7 +330,21 @@ const std::vector<Field>& fields() {
         numberField(
             "actuation.max_torque", [](auto& c) -> auto& { return c.actuation.max_torque; }, 0.0, 1e4, true,
             "Bound of ideal joint torques [N m]."),
-        weaknessField(),
+        namedNumbersField(
+            "actuation.joint_max_torque", [](auto& c) -> auto& { return c.actuation.joint_max_torque; },
+            "coordinate name = torque bound [N m] > 0",
+            "Ideal torques: a bound of its own for a coordinate's torque, in place of max_torque "
+            "(knee_angle_r = 120); weakness then scales it per direction. Not with mtg (an MTG's capacity "
+            "comes from its parameter set)."),
+        namedNumbersField(
+            "actuation.weakness", [](auto& c) -> auto& { return c.actuation.weakness; },
+            "muscle group or generator name = scale factor > 0",
+            "Patient weakness: scales the maximum active torque of a muscle group, named "
+            "<joint>_<direction>_<side> (knee_extension_r = 0.5, hip_abduction_l, ankle_plantarflexion_r, "
+            "shoulder_flexion_r, back_extension) or by its MTG generator (\"knee_angle_r:extension\" = 0.5, "
+            "quoted); `crutchgait info` lists both for a model. With MTGs it scales the generator's tau_max; "
+            "with ideal torques the torque bound of the direction that group drives (knee_extension_r = 0.5 "
+            "halves the knee's extending bound)."),
         choiceField<gait::WeightBearingMode>(
             "weight_bearing.mode", [](auto& c) -> auto& { return c.weight_bearing.mode; },
             "Weight bearing of the injured foot and the crutches."),
@@ -346,6 +359,12 @@ const std::vector<Field>& fields() {
         numberField(
             "weight_bearing.crutch_max", [](auto& c) -> auto& { return c.weight_bearing.crutch_max; }, 0.0,
             5.0, false, "Upper bound of each crutch's vertical force [body weights]."),
+        numberField(
+            "weight_bearing.tolerated_load", [](auto& c) -> auto& { return c.weight_bearing.tolerated_load; },
+            0.0, 3.0, false,
+            "With mode = free: the injured foot's vertical load the patient bears without protecting the "
+            "limb [body weights] (e.g. a prescribed partial weight bearing); load above it is penalised by "
+            "objective.protection."),
         choiceField<gait::GrfFormulation>(
             "contact.grf", [](auto& c) -> auto& { return c.contact.grf; },
             "Formulation of the ground reaction forces."),
@@ -412,6 +431,13 @@ const std::vector<Field>& fields() {
             "slip speed / friction transition speed)^2 (against stance creep of the smooth friction law; an "
             "adhesive sphere weighs nothing, so the term is never negative). 10: a sphere carrying a tenth "
             "of body weight then weighs its slip as a load-weighted slip of weight 1 would."),
+        numberField(
+            "objective.protection", [](auto& c) -> auto& { return c.objective.protection; }, 0.0, 1e9, false,
+            "With weight_bearing.mode = free: weight of the injured foot's vertical load above "
+            "weight_bearing.tolerated_load, (excess in body weights)^2 (the protective unloading of a "
+            "painful "
+            "or healing limb, traded against the effort of the arms and the other leg). Not used in bounded "
+            "mode."),
         choiceField<gait::GuessType>(
             "guess.type", [](auto& c) -> auto& { return c.guess.type; }, "Initial guess of the solve."),
         stringField(
@@ -632,10 +658,10 @@ void validateConfig(const GaitConfig& c, const std::string& file) {
     check(!c.guess.file.empty(), file, "guess.file",
           "guess.type '" + gait::nameOf(c.guess.type) + "' needs a file");
   check(!c.output.folder.empty(), file, "output.folder", "must not be empty");
-  if (c.actuation.type != gait::Actuation::Mtg)
-    check(c.actuation.weakness.empty(), file, "actuation.weakness",
-          "is set, but actuation.type is '" + gait::nameOf(c.actuation.type) +
-              "': weakness scales MTG generators (use mtg)");
+  if (c.actuation.type == gait::Actuation::Mtg)
+    check(c.actuation.joint_max_torque.empty(), file, "actuation.joint_max_torque",
+          "is set, but actuation.type is 'mtg': an MTG's capacity comes from its parameter set (scale it "
+          "with actuation.weakness)");
 }
 
 gait::GaitConfig parseConfigToml(const std::string& text, const std::string& source) {

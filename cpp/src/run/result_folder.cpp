@@ -14,6 +14,7 @@
 
 #include "crutchgait/gait/physics_checks.hpp"
 #include "crutchgait/gait/problem.hpp"
+#include "crutchgait/gait/weight_bearing.hpp"
 #include "crutchgait/io/model_file.hpp"
 #include "crutchgait/io/nlp_iterate_file.hpp"
 #include "crutchgait/io/osim_export.hpp"
@@ -442,6 +443,19 @@ Json contactSummaries(const GaitResult& r, Json& peaks, Json& mean_grf) {
   return contacts;
 }
 
+/// Per contact its weight bearing (gait/weight_bearing.hpp), in body weights.
+Json weightBearingJson(const GaitResult& r) {
+  Json out = Json::object();
+  for (const gait::ContactBearing& b : gait::weightBearing(r))
+    out[b.contact] = {{"role", gait::nameOf(b.role)},
+                      {"peak_bw", number(b.peak_bw)},
+                      {"mean_stance_bw", number(b.mean_stance_bw)},
+                      {"stance_percent", number(b.stance_percent)},
+                      {"impulse_bw_s", number(b.impulse_bw_s)},
+                      {"impulse_share", number(b.impulse_share)}};
+  return out;
+}
+
 /// Every table's columns and units, so readers convert without knowing the model.
 Json tablesJson(const std::vector<Table>& tables) {
   Json out = Json::object();
@@ -599,6 +613,7 @@ Json resultDocument(const GaitResult& r, const multibody::Model& model, const st
           {"contacts", contacts},
           {"peaks", peaks},
           {"mean_grf", mean_grf},
+          {"weight_bearing", weightBearingJson(r)},
           {"physics_checks", physicsChecksJson(r)},
           {"joint_limits", jointLimitsJson(r)},
           {"mesh", meshJson(r)},

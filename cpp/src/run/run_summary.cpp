@@ -60,6 +60,20 @@ void peaksLine(std::ostream& out, const Json& peaks) {
   out << "\n";
 }
 
+/// Each contact's mean load in its stance and its share of the vertical impulse.
+void weightBearingLine(std::ostream& out, const Json& bearing) {
+  if (!bearing.is_object() || bearing.empty()) return;
+  out << "weight bearing [mean in stance (BW), share of vertical impulse]:";
+  const char* separator = " ";
+  for (const auto& b : bearing.items()) {
+    char share[32];
+    std::snprintf(share, sizeof share, "%.0f %%", 100.0 * b.value().value("impulse_share", 0.0));
+    out << separator << b.key() << " " << num(b.value(), "mean_stance_bw", "%.2f") << ", " << share;
+    separator = "; ";
+  }
+  out << "\n";
+}
+
 void checksLines(std::ostream& out, const Json& checks) {
   if (!checks.is_array() || checks.empty()) return;
   std::vector<Json> failed;
@@ -119,6 +133,7 @@ std::string runSummary(const Json& d, const std::string& folder) {
       << " s)\n";
   objectiveLine(out, d);
   peaksLine(out, d.value("peaks", Json::object()));
+  weightBearingLine(out, d.value("weight_bearing", Json::object()));
   checksLines(out, d.value("physics_checks", Json::array()));
   meshLines(out, d);
   for (const Json& w : d.value("warnings", Json::array())) out << "warning: " << w.get<std::string>() << "\n";

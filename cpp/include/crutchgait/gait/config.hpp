@@ -38,7 +38,8 @@ struct ActuationConfig {
   double residual_force_bound = 5.0;   ///< N, pelvis translations
   double residual_moment_bound = 5.0;  ///< N m, pelvis rotations
   double max_torque = 300.0;           ///< N m, bound of ideal joint torques
-  bool passive_torques = true;         ///< range-limit torques and damping at every actuated joint
+  std::map<std::string, double> joint_max_torque;  ///< ideal torques: coordinate -> its own bound [N m]
+  bool passive_torques = true;  ///< range-limit torques and damping at every actuated joint
   std::map<std::string, double>
       weakness;  ///< muscle group or MTG generator name -> scale of its maximum torque
   /// The residual actuator bound of a pelvis translation (N) or rotation (N m).
@@ -52,6 +53,7 @@ struct WeightBearingConfig {
   double injured_foot_max = 0.3;   ///< fraction of body weight (three-point)
   double injured_foot_min = 0.15;  ///< held while the healthy foot swings (three-point)
   double crutch_max = 1.5;         ///< per crutch, fraction of body weight
+  double tolerated_load = 0.25;    ///< free mode: injured-foot load borne without protection [body weights]
 };
 
 struct ContactConfig {
@@ -82,6 +84,7 @@ struct ObjectiveConfig {
   double residuals = 1.0;       ///< residual actuators^2
   double grf_rate = 1e-3;       ///< rate of the vertical contact forces^2, against impact spikes
   double foot_slip = 10.0;      ///< (compressive load x slip speed)^2 of the foot spheres, against creep
+  double protection = 10.0;     ///< (injured-foot load above the tolerated load)^2, weight_bearing.mode free
 };
 
 struct GuessConfig {

@@ -90,8 +90,14 @@ multibody::ModelSpec modelSpecFor(const GaitConfig& config, const std::string& b
 /// The coordinates the joints drive: every one but the pelvis's six (the root, moved by residuals only).
 std::vector<int> actuatedCoordinates(const multibody::Model& model);
 
-/// The bound of each actuated coordinate's joint torque (in actuatedCoordinates' order) [N m]: the ideal
-/// torques' actuation.max_torque, or an MTG pair's larger maximal isometric torque (weakness applied).
+/// The ideal torques' bounds of each actuated coordinate (in actuatedCoordinates' order) [N m]: its
+/// actuation.joint_max_torque or else actuation.max_torque, each direction scaled by the patient's weakness
+/// of the MTG generator that would drive it (knee_extension_r scales the knee's extending direction). Throws
+/// UserError for a joint_max_torque key that is no actuated coordinate, or an unknown weakness name.
+std::vector<ocp::Bounds> idealTorqueBounds(const GaitConfig& config, const multibody::Model& model);
+
+/// The bound of each actuated coordinate's joint torque (in actuatedCoordinates' order) [N m]: the larger
+/// magnitude of its ideal torque bounds, or an MTG pair's larger maximal isometric torque (weakness applied).
 std::vector<double> actuatedTorqueBounds(const GaitConfig& config, const multibody::Model& model);
 
 /// Mesh breaks at the schedule's window edges, `intervals` in total, distributed by segment length.

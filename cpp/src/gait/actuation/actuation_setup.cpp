@@ -24,12 +24,12 @@ void declareAccelerationControls(const ActuationSetup& setup, VariableDeclarer& 
 
 void declareTorqueStates(const ActuationSetup& setup, VariableDeclarer& d) {
   for (int k = 0; k < setup.na(); ++k)
-    d.state(setup.actuatedName(k) + "_torque", {-setup.max_torque, setup.max_torque}, setup.torque_scale);
+    d.state(setup.actuatedName(k) + "_torque", setup.torque_bounds[k], setup.torque_scale);
 }
 
 void declareTorqueControls(const ActuationSetup& setup, VariableDeclarer& d) {
   for (int k = 0; k < setup.na(); ++k)
-    d.control(setup.actuatedName(k) + "_torque", {-setup.max_torque, setup.max_torque}, setup.torque_scale);
+    d.control(setup.actuatedName(k) + "_torque", setup.torque_bounds[k], setup.torque_scale);
 }
 
 void setGuessColumn(ocp::PhaseGuess& guess, const std::string& name, const Eigen::MatrixXd& values, int j) {

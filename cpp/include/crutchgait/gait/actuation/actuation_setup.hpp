@@ -18,13 +18,13 @@ namespace crutchgait::gait {
 struct GaitResult;
 
 struct ActuationSetup {
-  std::vector<std::string> coordinates;  ///< every coordinate of the model, in order
-  std::vector<int> actuated;             ///< the actuated ones (all but the pelvis)
-  double torque_scale = 1.0;             ///< N m, normalizes torques in the effort term
-  double max_torque = 300.0;             ///< N m, ideal torque bound
-  std::vector<biomech::MtgPair> mtg;     ///< one per actuated coordinate (mtg)
-  bool activation_dynamics = false;      ///< mtg
-  std::vector<PassiveJoint> passive;     ///< one per actuated coordinate, or none (ideal torques)
+  std::vector<std::string> coordinates;    ///< every coordinate of the model, in order
+  std::vector<int> actuated;               ///< the actuated ones (all but the pelvis)
+  double torque_scale = 1.0;               ///< N m, normalizes torques in the effort term
+  std::vector<ocp::Bounds> torque_bounds;  ///< per actuated coordinate: ideal torque bounds [N m]
+  std::vector<biomech::MtgPair> mtg;       ///< one per actuated coordinate (mtg)
+  bool activation_dynamics = false;        ///< mtg
+  std::vector<PassiveJoint> passive;       ///< one per actuated coordinate, or none (ideal torques)
   int nq() const { return static_cast<int>(coordinates.size()); }
   int na() const { return static_cast<int>(actuated.size()); }
   const std::string& actuatedName(int k) const { return coordinates[actuated[k]]; }
