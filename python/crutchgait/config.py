@@ -77,6 +77,11 @@ class Config:
     def with_changes(self, changes: dict) -> Config:
         """A new validated configuration with some keys changed: {'gait.stride': 1.2, ...}."""
         data = self.as_dict()
+        if "patient.file" in changes or "patient" in changes:
+            raise UserError(
+                f"{self.source}: patient.file: a patient file is read with the configuration file that names "
+                "it; set patient.file there, or change the patient's keys themselves"
+            )
         for path, value in changes.items():
             section, _, key = path.partition(".")
             if not key:

@@ -165,6 +165,22 @@ CONFIGURATIONS = [
         "actuation.weakness.knee_extention_r",
         "knee_extension_r",
     ),
+    _config("patient_file_missing", '[patient]\nfile = "patient.toml"\n', "patient.file", "patient.toml"),
+    _config(
+        "patient_file_foreign_key",
+        '[patient]\nfile = "patient.toml"\n',
+        "patient.toml",
+        "solver.tolerance",
+        "no patient key",
+        files={"patient.toml": "[solver]\ntolerance = 1e-3\n"},
+    ),
+    _config(
+        "patient_file_bad_value",
+        '[patient]\nfile = "patient.toml"\n',
+        "patient.toml",
+        "weight_bearing.tolerated_load",
+        files={"patient.toml": "[weight_bearing]\ntolerated_load = -1.0\n"},
+    ),
     _config(
         "joint_max_torque_with_mtg",
         '[actuation]\ntype = "mtg"\n[actuation.joint_max_torque]\nknee_angle_r = 60.0\n',

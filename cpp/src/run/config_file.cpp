@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <functional>
 #include <limits>
 #include <map>
@@ -16,6 +17,7 @@
 #include "crutchgait/io/closest_name.hpp"
 #include "crutchgait/io/xml_text.hpp"
 #include "crutchgait/user_file.hpp"
+#include "toml_merge.hpp"
 
 namespace crutchgait::run {
 
@@ -257,6 +259,13 @@ const std::vector<Field>& fields() {
     const std::vector<std::string> linear_solvers = {"mumps", "ma27", "ma57",   "ma77",
                                                      "ma86",  "ma97", "pardiso"};
     return std::vector<Field>{
+        stringField(
+            "patient.file", [](auto& c) -> auto& { return c.patient.file; }, {},
+            "A patient file (TOML, relative to this file) holding the patient: any of model.subject, height, "
+            "mass, sex, gait.injured_side, [actuation.weakness], [actuation.joint_max_torque] and "
+            "[weight_bearing], in the same sections and keys as here. This file's own keys take precedence, "
+            "so one patient serves many studies. A result's config.toml has the patient's values written "
+            "out (and the file as a comment)."),
         stringField(
             "model.subject", [](auto& c) -> auto& { return c.model.subject; }, subjectChoices(),
             "A reference subject, or custom (give height, mass, sex)."),
@@ -664,16 +673,85 @@ void validateConfig(const GaitConfig& c, const std::string& file) {
           "with actuation.weakness)");
 }
 
-gait::GaitConfig parseConfigToml(const std::string& text, const std::string& source) {
-  toml::table table;
+namespace {
+
+toml::table parsedToml(const std::string& text, const std::string& source) {
   try {
-    table = toml::parse(text, source);
+    return toml::parse(text, source);
   } catch (const toml::parse_error& e) {
     const auto& at = e.source().begin;
     throw UserError::problem(source, "",
                              "TOML syntax error at line " + std::to_string(at.line) + ", column " +
                                  std::to_string(at.column) + ": " + std::string(e.description()));
   }
+}
+
+/// The keys a patient file may hold (a key, or a table whose every key it may hold).
+bool isPatientKey(const std::string& path) {
+  static const std::vector<std::string> keys = {"model.subject",
+                                                "model.height",
+                                                "model.mass",
+                                                "model.sex",
+                                                "gait.injured_side",
+                                                "actuation.weakness",
+                                                "actuation.joint_max_torque",
+                                                "weight_bearing"};
+  return std::any_of(keys.begin(), keys.end(),
+                     [&](const std::string& k) { return path == k || path.rfind(k + ".", 0) == 0; });
+}
+
+void checkPatientKeys(const toml::table& table, const std::string& prefix, const std::string& file) {
+  for (const auto& [key, value] : table) {
+    const std::string path = prefix + std::string(key.str());
+    if (isPatientKey(path)) continue;
+    if (value.is_table() && !findField(path)) {
+      checkPatientKeys(*value.as_table(), path + ".", file);
+      continue;
+    }
+    throw UserError::problem(file, path,
+                             "is no patient key; a patient file holds model.subject, height, mass, sex, "
+                             "gait.injured_side, [actuation.weakness], [actuation.joint_max_torque] and "
+                             "[weight_bearing] (set the rest in the configuration)");
+  }
+}
+
+/// The directory relative files of configuration `source` are resolved against: its own, when it names a
+/// file, else the working directory (TOML text from Python or a test).
+std::filesystem::path baseDirOf(const std::string& source) {
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(source, ec)) return std::filesystem::path(source).parent_path();
+  return std::filesystem::current_path();
+}
+
+/// `table` with the patient file it names merged under it (its own keys win), the file's path made absolute.
+/// The patient's keys are checked against the patient file, so a mistake there is said of that file.
+void applyPatientFile(toml::table& table, const std::string& source) {
+  const toml::node* node = table.at_path("patient.file").node();
+  if (!node || !node->is_string() || node->value<std::string>()->empty()) return;
+  const std::filesystem::path given(*node->value<std::string>());
+  const std::filesystem::path path =
+      std::filesystem::absolute(given.is_absolute() ? given : baseDirOf(source) / given).lexically_normal();
+  const std::string file = path.string();
+  std::string text;
+  try {
+    text = readUserFile(file, "patient file", kSmallFileLimit);
+  } catch (const UserError& e) {
+    throw UserError::problem(source, "patient.file", e.what());
+  }
+  toml::table patient = parsedToml(text, file);
+  checkPatientKeys(patient, "", file);
+  GaitConfig checked;
+  readTable(patient, "", checked, file);
+  mergeTomlInto(patient, table);
+  table = std::move(patient);
+  table.at_path("patient.file").ref<std::string>() = file;
+}
+
+}  // namespace
+
+gait::GaitConfig parseConfigToml(const std::string& text, const std::string& source) {
+  toml::table table = parsedToml(text, source);
+  applyPatientFile(table, source);
   GaitConfig config;
   readTable(table, "", config, source);
   for (const std::string& key : keysTheModelFileDecides())  // also those given their default value
@@ -709,7 +787,11 @@ std::string configToToml(const GaitConfig& config) {
       out += "\n[" + table + "]\n";
       section = table;
     }
-    out += f.path.substr(dot + 1) + " = " + f.write(config) + "\n";
+    const std::string line = f.path.substr(dot + 1) + " = " + f.write(config) + "\n";
+    // The patient's values are written out in their sections: the file is only recorded.
+    out += f.path == "patient.file" && !config.patient.file.empty()
+               ? "# " + line.substr(0, line.size() - 1) + "  (its values are written out below)\n"
+               : line;
   }
   return out;
 }

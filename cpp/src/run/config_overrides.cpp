@@ -6,23 +6,13 @@
 
 #include "crutchgait/run/config_file.hpp"
 #include "crutchgait/user_error.hpp"
+#include "toml_merge.hpp"
 
 namespace crutchgait::run {
 
 namespace {
 
 constexpr const char* kSource = "--set";
-
-/// `from`'s keys set into `into`: tables merged key by key, any other value replaced.
-void mergeInto(toml::table& into, const toml::table& from) {
-  for (const auto& [key, node] : from) {
-    toml::table* inner = into[key].as_table();
-    if (inner && node.is_table())
-      mergeInto(*inner, *node.as_table());
-    else
-      into.insert_or_assign(key, node);
-  }
-}
 
 /// One assignment as a TOML table ({solver = {max_iterations = 5}}), checked as a configuration.
 toml::table assignmentTable(const std::string& assignment) {
@@ -74,7 +64,13 @@ std::string withOverrides(const std::string& toml, const std::vector<std::string
   toml::table merged = toml::parse(toml, source);
   std::vector<std::string> keys;
   for (const std::string& a : assignments) {
-    mergeInto(merged, assignmentTable(a));
+    const toml::table assignment = assignmentTable(a);
+    if (assignment.at_path("patient.file") ||
+        (assignment.contains("patient") && !assignment["patient"].is_table()))
+      throw UserError::problem(kSource, "patient.file",
+                               "a patient file is read with the configuration file that names it; set "
+                               "patient.file there, or --set the patient's keys themselves");
+    mergeTomlInto(merged, assignment);
     keys.push_back(a.substr(0, a.find('=')));
   }
   std::ostringstream out;

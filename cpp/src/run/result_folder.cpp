@@ -351,7 +351,10 @@ std::string externalLoadsXml(const GaitResult& r) {
 Json configJson(const gait::GaitConfig& config) {
   std::ostringstream text;
   text << toml::json_formatter{toml::parse(configToToml(config))};
-  return Json::parse(text.str());
+  Json out = Json::parse(text.str());
+  out["patient"]["file"] =
+      config.patient.file;  // config.toml has it as a comment: its values are written out
+  return out;
 }
 
 double ratio(double value, double reference) {

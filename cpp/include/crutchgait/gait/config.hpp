@@ -113,7 +113,14 @@ struct OutputConfig {
   bool overwrite = false;
 };
 
+/// A patient file: the patient's keys (subject, injured side, weakness, torque bounds, weight bearing) kept
+/// in a file of their own, read with the configuration (whose own keys take precedence).
+struct PatientConfig {
+  std::string file;  ///< as resolved when read (absolute); "" = none
+};
+
 struct GaitConfig {
+  PatientConfig patient;
   ModelConfig model;
   GaitPatternConfig gait;
   ActuationConfig actuation;
