@@ -10,6 +10,7 @@
 #include "crutchgait/io/nlp_iterate_file.hpp"
 #include "crutchgait/run/config_file.hpp"
 #include "crutchgait/run/result_folder.hpp"
+#include "crutchgait/testing/scratch_path.hpp"
 
 using namespace crutchgait;
 namespace fs = std::filesystem;
@@ -32,7 +33,7 @@ gait::GaitConfig fromSolution(gait::GaitConfig config, const fs::path& folder) {
 
 TEST_CASE(
     "the default case from its own result folder: optimal at once; 5 % faster: a fraction of a cold start") {
-  const fs::path folder = fs::temp_directory_path() / "crutchgait_test_gait_warm_start";
+  const fs::path folder = crutchgait::testing::scratchPath("crutchgait_test_gait_warm_start");
   fs::remove_all(folder);
   const gait::GaitResult cold = gait::solveGait(defaultCase());
   INFO(cold.ocp.summary());

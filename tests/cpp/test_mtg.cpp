@@ -10,6 +10,7 @@
 #include <string>
 
 #include "crutchgait/biomech/mtg.hpp"
+#include "crutchgait/testing/scratch_path.hpp"
 #include "derivative_check.hpp"
 
 using namespace crutchgait::biomech;
@@ -36,7 +37,7 @@ const MtgGenerator& generator(const MtgSet& set, const std::string& coordinate,
 }
 
 std::string writeTemp(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / ("crutchgait_test_mtg_" + name + ".toml");
+  const auto path = crutchgait::testing::scratchPath("crutchgait_test_mtg_" + name + ".toml");
   std::ofstream(path) << text;
   return path.string();
 }
@@ -472,5 +473,5 @@ TEST_CASE("parameter-file errors name the file, the key, the value and the expec
   const MtgSet ok = loadMtgSet(writeTemp("ok", base), s);
   const std::string msg = errorOf([&] { assembleMtgPairs({"knee_angle_r"}, {&ok}, nullptr); });
   CHECK(contains(msg, "knee_angle_r"));
-  CHECK(contains(msg, "crutchgait_test_mtg_ok.toml"));
+  CHECK(contains(msg, "crutchgait_test_mtg_ok-"));
 }

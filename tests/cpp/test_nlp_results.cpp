@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "crutchgait/nlp/ocp_solver.hpp"
+#include "crutchgait/testing/scratch_path.hpp"
 #include "crutchgait/testing/test_problems.hpp"
 #include "crutchgait/user_error.hpp"
 
@@ -98,7 +99,7 @@ TEST_CASE("SIGINT during a solve stops it cleanly with status 'interrupted'") {
 
 TEST_CASE("a stop file and an iteration callback stop the solve") {
   const auto t = testing::makeTestProblem("brachistochrone");
-  const std::string stop = (std::filesystem::temp_directory_path() / "crutchgait_test_stop").string();
+  const std::string stop = crutchgait::testing::scratchPath("crutchgait_test_stop").string();
   std::filesystem::remove(stop);
   nlp::OcpSolveOptions options;
   options.solver.stop_file = stop;

@@ -9,6 +9,7 @@
 
 #include "crutchgait/biomech/parameter_file.hpp"
 #include "crutchgait/biomech/passive_torque.hpp"
+#include "crutchgait/testing/scratch_path.hpp"
 #include "derivative_check.hpp"
 
 using namespace crutchgait::biomech;
@@ -38,7 +39,7 @@ const LiteratureRow kRows[] = {
 };
 
 std::string errorOf(const std::string& text, const std::string& name) {
-  const auto path = std::filesystem::temp_directory_path() / ("crutchgait_test_passive_" + name + ".toml");
+  const auto path = crutchgait::testing::scratchPath("crutchgait_test_passive_" + name + ".toml");
   std::ofstream(path) << text;
   try {
     loadPassiveLimitSet(path.string());
@@ -120,7 +121,7 @@ TEST_CASE("limit-file errors name file and key") {
       "theta_lower = -2.4\ntheta_upper = 0.13\n";
   CHECK(errorOf(ok, "ok").empty());
   std::string msg = errorOf(ok + "K5 = 1\n", "unknown");
-  CHECK(msg.find("crutchgait_test_passive_unknown.toml") != std::string::npos);
+  CHECK(msg.find("crutchgait_test_passive_unknown-") != std::string::npos);
   CHECK(msg.find("knee_angle.K5") != std::string::npos);
   std::string flipped = ok;
   flipped.replace(flipped.find("K1 = -6.09"), 10, "K1 = 6.09");

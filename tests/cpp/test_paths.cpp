@@ -8,6 +8,7 @@
 #include <string>
 
 #include "crutchgait/io/paths.hpp"
+#include "crutchgait/testing/scratch_path.hpp"
 #include "crutchgait/user_error.hpp"
 
 namespace fs = std::filesystem;
@@ -20,7 +21,8 @@ namespace {
 /// A fresh temporary directory, removed at the end of the test.
 struct TempDir {
   fs::path path;
-  explicit TempDir(const std::string& name) : path(fs::temp_directory_path() / ("crutchgait_paths_" + name)) {
+  explicit TempDir(const std::string& name)
+      : path(crutchgait::testing::scratchPath("crutchgait_paths_" + name)) {
     fs::remove_all(path);
     fs::create_directories(path);
   }

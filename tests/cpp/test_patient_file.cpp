@@ -8,6 +8,7 @@
 
 #include "crutchgait/run/config_file.hpp"
 #include "crutchgait/run/config_overrides.hpp"
+#include "crutchgait/testing/scratch_path.hpp"
 #include "crutchgait/user_error.hpp"
 
 using namespace crutchgait;
@@ -17,7 +18,7 @@ namespace {
 
 /// A fresh folder with the given files.
 fs::path folderWith(const std::string& name, const std::vector<std::pair<std::string, std::string>>& files) {
-  const fs::path dir = fs::temp_directory_path() / ("crutchgait_test_patient_" + name);
+  const fs::path dir = crutchgait::testing::scratchPath("crutchgait_test_patient_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   for (const auto& [file, text] : files) std::ofstream(dir / file) << text;

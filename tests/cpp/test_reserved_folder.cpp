@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "crutchgait/run/reserved_folder.hpp"
+#include "crutchgait/testing/scratch_path.hpp"
 #include "crutchgait/user_error.hpp"
 
 namespace fs = std::filesystem;
@@ -24,7 +25,7 @@ namespace {
 
 /// An empty scratch folder, removed with its numbered siblings when the test ends.
 struct Scratch {
-  fs::path root = fs::temp_directory_path() / "crutchgait_test_reserved_folder";
+  fs::path root = crutchgait::testing::scratchPath("crutchgait_test_reserved_folder");
   Scratch() {
     fs::remove_all(root);
     fs::create_directories(root);

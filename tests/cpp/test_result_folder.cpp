@@ -17,6 +17,7 @@
 #include "crutchgait/multibody.hpp"
 #include "crutchgait/run/config_file.hpp"
 #include "crutchgait/run/result_folder.hpp"
+#include "crutchgait/testing/scratch_path.hpp"
 #include "crutchgait/testing/synthetic_result.hpp"
 #include "xml_reader.hpp"
 
@@ -109,7 +110,7 @@ Csv readCsv(const fs::path& p) {
 }
 
 fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("crutchgait_test_result_folder_" + name);
+  const fs::path dir = crutchgait::testing::scratchPath("crutchgait_test_result_folder_" + name);
   fs::remove_all(dir);
   return dir;
 }

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <string>
 
+#include "crutchgait/testing/scratch_path.hpp"
 #include "crutchgait/user_error.hpp"
 #include "crutchgait/user_file.hpp"
 
@@ -28,7 +29,7 @@ std::string errorOf(const std::string& path, std::uintmax_t limit = crutchgait::
 }  // namespace
 
 TEST_CASE("a regular file is read whole; anything else is a UserError naming it") {
-  const fs::path dir = fs::temp_directory_path() / "crutchgait_test_user_file";
+  const fs::path dir = crutchgait::testing::scratchPath("crutchgait_test_user_file");
   fs::remove_all(dir);
   fs::create_directories(dir);
   std::ofstream(dir / "run.toml") << "[gait]\nstride = 1.0\n";

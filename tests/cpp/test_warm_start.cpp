@@ -9,6 +9,7 @@
 
 #include "crutchgait/io/nlp_iterate_file.hpp"
 #include "crutchgait/nlp/ocp_solver.hpp"
+#include "crutchgait/testing/scratch_path.hpp"
 #include "crutchgait/testing/test_problems.hpp"
 #include "crutchgait/user_error.hpp"
 
@@ -154,7 +155,7 @@ TEST_CASE("a dual start of the wrong size or with a negative bound multiplier is
 TEST_CASE("the iterate file reads back the same names and doubles, and names the line of a mistake") {
   const auto t = testing::makeTestProblem("lqr_parameter");
   const nlp::OcpResult r = solve(t, 8, {});
-  const fs::path dir = fs::temp_directory_path() / "crutchgait_test_warm_start";
+  const fs::path dir = crutchgait::testing::scratchPath("crutchgait_test_warm_start");
   fs::create_directories(dir);
   const fs::path file = dir / io::kNlpIterateFile;
   std::ofstream(file) << io::nlpIterateCsv(r.iterate);

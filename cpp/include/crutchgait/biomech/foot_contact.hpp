@@ -41,10 +41,11 @@ struct SphereContactParameters {
 
 template <class S>
 struct SphereContactForce {
-  Vector3<S> force;  ///< on the sphere, world frame [N]
-  Vector3<S> point;  ///< application point, world: c − R·n + δ/2·n (midway into the overlap)
-  S penetration;     ///< δ = R − y_c [m] (negative above ground)
-  S normal_force;    ///< force.y()
+  Vector3<S> force = Vector3<S>::Zero();  ///< on the sphere, world frame [N]
+  Vector3<S> point =
+      Vector3<S>::Zero();  ///< application point, world: c − R·n + δ/2·n (midway into the overlap)
+  S penetration = S(0);    ///< δ = R − y_c [m] (negative above ground)
+  S normal_force = S(0);   ///< force.y()
 };
 
 /// Contact of a sphere (centre position and velocity in world, body angular velocity in world, radius) with
