@@ -9,6 +9,14 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/cpp/include/crutchgait DESTINATION ${CMA
         COMPONENT development)
 install(TARGETS crutchgait_core EXPORT crutchgaitTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         COMPONENT development)
+# The command-line program and the models it reads (found beside it: <prefix>/share/crutchgait/models).
+install(TARGETS crutchgait-solve RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT development)
+if(NOT SKBUILD)  # the wheel's program has its own RPATH (CMakeLists.txt); this one keeps where it linked
+  get_filename_component(_installed_cppad_lib_dir ${CRUTCHGAIT_CPPAD_LIB} DIRECTORY)
+  set_target_properties(crutchgait-solve PROPERTIES INSTALL_RPATH "${_installed_cppad_lib_dir}")
+endif()
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/crutchgait/models
+        COMPONENT development)
 install(EXPORT crutchgaitTargets NAMESPACE crutchgait:: DESTINATION ${CRUTCHGAIT_INSTALL_CMAKEDIR}
         COMPONENT development)
 

@@ -86,7 +86,7 @@ TEST_CASE("an installed program finds the package's models next to it, before th
   CHECK(findModelsDirectory({"", system_exe, compiled}) == dist.string());
 }
 
-TEST_CASE("candidates: every lib*/python3*/{site,dist}-packages under the program's prefix, sorted") {
+TEST_CASE("candidates: the C++ package's share/, then every lib*/python3*/{site,dist}-packages, sorted") {
   TempDir tmp("candidates");
   const std::string exe = fakeVenv(tmp.path, false);
   fs::create_directories(tmp.path / "lib" / "python3.9");
@@ -94,7 +94,8 @@ TEST_CASE("candidates: every lib*/python3*/{site,dist}-packages under the progra
   const auto candidates = installedModelsCandidates(exe);
   const fs::path lib = tmp.path / "lib";
   CHECK(candidates ==
-        std::vector<std::string>{(lib / "python3.11" / "dist-packages" / "crutchgait" / "models").string(),
+        std::vector<std::string>{(tmp.path / "share" / "crutchgait" / "models").string(),
+                                 (lib / "python3.11" / "dist-packages" / "crutchgait" / "models").string(),
                                  (lib / "python3.11" / "site-packages" / "crutchgait" / "models").string(),
                                  (lib / "python3.9" / "dist-packages" / "crutchgait" / "models").string(),
                                  (lib / "python3.9" / "site-packages" / "crutchgait" / "models").string()});

@@ -23,3 +23,6 @@ run_step("configure the example" "${CMAKE_COMMAND}" -S "${EXAMPLE_DIR}" -B "${WO
          "-DCMAKE_PREFIX_PATH=${prefix}" "-DCMAKE_CXX_FLAGS=${EXAMPLE_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${EXAMPLE_FLAGS}")
 run_step("build the example" "${CMAKE_COMMAND}" --build "${WORK_DIR}/build")
 run_step("run the example" "${WORK_DIR}/build/min_time_double_integrator")
+# The installed program, with the installed models beside it (share/ is searched before the source tree).
+run_step("check a configuration with the installed program" "${CMAKE_COMMAND}" -E env --unset=CRUTCHGAIT_MODELS_DIR
+         "${prefix}/bin/crutchgait-solve" --check "${EXAMPLE_DIR}/../swing_through_2d.toml")

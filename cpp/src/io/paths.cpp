@@ -45,6 +45,7 @@ std::vector<std::string> installedModelsCandidates(const std::string& executable
       for (const char* packages : {"site-packages", "dist-packages"})
         out.push_back((python / packages / "crutchgait" / "models").string());
   std::sort(out.begin(), out.end());
+  out.insert(out.begin(), (prefix / "share" / "crutchgait" / "models").string());
   return out;
 }
 
@@ -60,7 +61,7 @@ std::string findModelsDirectory(const ModelsSearch& search) {
     if (isModelsFolder(candidate)) return candidate;
     searched += "\n  " + candidate;
   }
-  if (installed.empty() && !search.executable.empty())
+  if (installed.size() <= 1 && !search.executable.empty())  // no Python folder under the prefix
     searched += "\n  " + (fs::path(search.executable).parent_path().parent_path() /
                           "lib*/python3*/{site,dist}-packages/crutchgait/models")
                              .string();

@@ -13,7 +13,8 @@ struct ModelsSearch {
   std::string compiled;     ///< the source tree's models/ recorded at build time
 };
 
-/// Folders next to an installed program where pip puts the package's models: for `<prefix>/bin/<program>`,
+/// Folders next to an installed program where the package's models are: for `<prefix>/bin/<program>`, first
+/// `<prefix>/share/crutchgait/models` (the C++ package, `cmake --install`), then where pip puts them,
 /// `<prefix>/lib*/python3*/{site,dist}-packages/crutchgait/models` (a venv, `pip install --user`, a system
 /// prefix), sorted, whether they exist or not.
 std::vector<std::string> installedModelsCandidates(const std::string& executable);
