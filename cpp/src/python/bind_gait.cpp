@@ -15,6 +15,7 @@
 #include "crutchgait/run/config_file.hpp"
 #include "crutchgait/run/config_overrides.hpp"
 #include "crutchgait/run/gait_run.hpp"
+#include "crutchgait/run/result_folder.hpp"
 #include "crutchgait/run/run_summary.hpp"
 #include "crutchgait/run/solved_folder.hpp"
 #include "crutchgait/user_error.hpp"
@@ -110,22 +111,9 @@ py::list gaitPatterns(const std::string& injured_side) {
   return out;
 }
 
-py::list intervalErrorList(const std::vector<nlp::IntervalError>& errors) {
-  py::list out;
-  for (const nlp::IntervalError& e : errors) {
-    py::dict d;
-    d["interval"] = e.interval;
-    d["t_start_s"] = e.t_start;
-    d["t_end_s"] = e.t_end;
-    d["degree"] = e.degree;
-    d["relative_error"] = e.relative_error;
-    d["state"] = e.worst_state;
-    d["absolute_error"] = e.absolute_error;
-    d["integrator_steps"] = e.integrator_steps;
-    d["failure"] = e.failure;
-    out.append(d);
-  }
-  return out;
+/// The intervals with result.json's fields (NaN as None, as there).
+py::object intervalErrorList(const std::vector<nlp::IntervalError>& errors) {
+  return py::module_::import("json").attr("loads")(run::intervalErrorsJson(errors));
 }
 
 /// The forward simulation of a result folder's solution (gait::replayCycle) as plain Python values.

@@ -498,12 +498,9 @@ Json stagesJson(const GaitResult& r) {
 }
 
 /// The mesh error estimate: the largest relative error, where it is, and every interval.
-Json meshErrorJson(const GaitResult& r) {
-  if (r.mesh_errors.empty()) return nullptr;
+Json intervalErrorsArray(const std::vector<nlp::IntervalError>& errors) {
   Json intervals = Json::array();
-  const nlp::IntervalError* worst = &r.mesh_errors.front();
-  for (const nlp::IntervalError& e : r.mesh_errors) {
-    if (e.relative_error > worst->relative_error) worst = &e;
+  for (const nlp::IntervalError& e : errors)
     intervals.push_back({{"interval", e.interval},
                          {"t_start_s", number(e.t_start)},
                          {"t_end_s", number(e.t_end)},
@@ -513,7 +510,15 @@ Json meshErrorJson(const GaitResult& r) {
                          {"absolute_error", number(e.absolute_error)},
                          {"integrator_steps", e.integrator_steps},
                          {"failure", e.failure}});
-  }
+  return intervals;
+}
+
+Json meshErrorJson(const GaitResult& r) {
+  if (r.mesh_errors.empty()) return nullptr;
+  const Json intervals = intervalErrorsArray(r.mesh_errors);
+  const nlp::IntervalError* worst = &r.mesh_errors.front();
+  for (const nlp::IntervalError& e : r.mesh_errors)
+    if (e.relative_error > worst->relative_error) worst = &e;
   return {{"method",
            "each interval integrated from its initial state with the model's forward dynamics and contact "
            "laws under the interval's control polynomials (Dormand-Prince 5(4), relative tolerance 1e-9); "
@@ -688,6 +693,10 @@ std::vector<Table> resultTables(const GaitResult& r, const multibody::Model& mod
 }
 
 }  // namespace
+
+std::string intervalErrorsJson(const std::vector<nlp::IntervalError>& errors) {
+  return intervalErrorsArray(errors).dump();
+}
 
 std::string resultJson(const GaitResult& result, const std::vector<std::string>& files) {
   const multibody::Model model(result.model);

@@ -21,6 +21,10 @@ constexpr int kResultFormatVersion = 2;
 /// `result.time`.
 void writeResultFolder(const gait::GaitResult& result, const std::string& dir);
 
+/// The mesh error's intervals as result.json → mesh_error → intervals has them (a JSON array, as text): the
+/// one list of their fields, for the folder and for Python.
+std::string intervalErrorsJson(const std::vector<nlp::IntervalError>& errors);
+
 /// result.json as text (pretty-printed), as writeResultFolder writes it; `files` lists the folder's files.
 std::string resultJson(const gait::GaitResult& result, const std::vector<std::string>& files);
 
