@@ -37,6 +37,29 @@ TEST_CASE("the NLP's size extrapolated from two small meshes is exactly that of 
   }
 }
 
+TEST_CASE("the bound from the problem's sizes alone is never below the transcribed size") {
+  for (const std::string text :
+       {"[mesh]\nintervals = 12\n",
+        "[mesh]\nintervals = 9\ndegree = 5\n[actuation]\ntype = \"torque_jerk\"\n",
+        "[mesh]\nintervals = 12\n[model]\ndimension = \"2.5d\"\n[actuation]\ntype = \"mtg\"\n[gait]\npattern "
+        "= "
+        "\"four-point\"\n",
+        "[mesh]\nintervals = 8\n[model]\ndimension = \"3d\"\n[actuation]\ntype = \"mtg\"\n[gait]\npattern = "
+        "\"three-point\"\n"}) {
+    CAPTURE(text);
+    const gait::GaitConfig config = run::parseConfigToml(text, "test.toml");
+    const run::NlpSize exact = transcribed(config);
+    const run::NlpSize bound = run::nlpSizeBound(gait::buildGaitProblem(config, ".")->ocp,
+                                                 config.mesh.intervals, config.mesh.degree);
+    CHECK(bound.variables >= exact.variables);
+    CHECK(bound.constraints >= exact.constraints);
+    CHECK(bound.jacobian_nonzeros >= exact.jacobian_nonzeros);
+    CHECK(bound.hessian_nonzeros >= exact.hessian_nonzeros);
+    MESSAGE("bound / exact nonzeros: ", (bound.jacobian_nonzeros + bound.hessian_nonzeros) /
+                                            (exact.jacobian_nonzeros + exact.hessian_nonzeros));
+  }
+}
+
 TEST_CASE("only a run estimated to need more than 2 GB is warned about") {
   CHECK(run::memoryWarning(run::parseConfigToml("", "default.toml"), ".").empty());
   const gait::GaitConfig huge = run::parseConfigToml("[mesh]\nintervals = 2000\ndegree = 10\n", "huge.toml");

@@ -33,6 +33,30 @@ std::string gigabytes(double bytes) {
 
 }  // namespace
 
+NlpSize nlpSizeBound(const ocp::Problem& problem, int intervals, int degree) {
+  NlpSize out;
+  const double np = static_cast<double>(problem.parameters().size());
+  double endpoint_variables = np;
+  for (int p = 0; p < problem.phaseCount(); ++p) {
+    const ocp::Phase& phase = problem.phase(p);
+    const double nx = static_cast<double>(phase.states().size()),
+                 nu = static_cast<double>(phase.controls().size());
+    const double rows = static_cast<double>(phase.pathConstraints().size());
+    const double points = static_cast<double>(intervals) * degree, v = nx + nu + np;
+    out.variables += points * (nx + nu) + nx + 2;  // the end state, t0 and tf
+    out.constraints += points * (nx + rows);
+    out.jacobian_nonzeros += points * (nx * ((degree + 1) * nx + nu + np) + rows * v);
+    out.hessian_nonzeros += points * v * (v + 1) / 2;
+    endpoint_variables += 2 * nx;
+  }
+  const double boundary = static_cast<double>(problem.boundaryConstraints().size());
+  out.variables += np;
+  out.constraints += boundary;
+  out.jacobian_nonzeros += boundary * endpoint_variables;
+  out.hessian_nonzeros += endpoint_variables * (endpoint_variables + 1) / 2;
+  return out;
+}
+
 NlpSize nlpSizeOf(const gait::GaitConfig& config, const std::string& base_dir) {
   const int n = config.mesh.intervals;
   if (n <= kExactIntervals) return transcribedSize(config, n, base_dir);
@@ -57,6 +81,11 @@ double estimatedPeakBytes(const NlpSize& size) {
 }
 
 std::string memoryWarning(const gait::GaitConfig& config, const std::string& base_dir) {
+  // The bound needs no taping: most runs are below the warning by it, and their NLP need not be counted.
+  const std::unique_ptr<gait::GaitProblem> problem = gait::buildGaitProblem(config, base_dir);
+  if (estimatedPeakBytes(nlpSizeBound(problem->ocp, config.mesh.intervals, config.mesh.degree)) <=
+      kMemoryWarningBytes)
+    return "";
   const NlpSize size = nlpSizeOf(config, base_dir);
   const double bytes = estimatedPeakBytes(size);
   if (bytes <= kMemoryWarningBytes) return "";

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "crutchgait/gait/config.hpp"
+#include "crutchgait/ocp/problem.hpp"
 
 namespace crutchgait::run {
 
@@ -23,6 +24,12 @@ struct NlpSize {
 /// kExactIntervals intervals is transcribed itself. Throws what building the problem throws.
 NlpSize nlpSizeOf(const gait::GaitConfig& config, const std::string& base_dir);
 inline constexpr int kExactIntervals = 40;
+
+/// At least the size of any transcription of `problem` on `intervals` x `degree`, from its sizes alone (no
+/// taping): every collocation point's rows dense in what they may touch (its defects in the interval's
+/// states, its own controls and the parameters; its path constraints and the node's Hessian dense in its
+/// variables), the boundary rows dense in both endpoints.
+NlpSize nlpSizeBound(const ocp::Problem& problem, int intervals, int degree);
 
 /// The peak resident memory [bytes] of an Ipopt solve (MUMPS, exact Hessian) of an NLP of this size,
 /// calibrated against measured runs (memory_estimate.cpp says which).
