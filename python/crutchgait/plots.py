@@ -1,5 +1,6 @@
 """Figures of crutch-gait results (matplotlib, headless): GRF per foot and crutch and their total in body
-weights, joint angles, joint torques (N·m and N·m/kg; inverse dynamics under the actuators), MTG
+weights, joint angles, joint torques (N·m and N·m/kg; inverse dynamics under the actuators), joint loads
+(reaction force in BW, moment in BW·height), MTG
 activations, residuals, convergence history, and overlays of several results. x axis: percent of the gait
 cycle. Every figure keys its lines in one legend below the panels: injured and healthy sides (with their
 anatomical side) in the colours and styles of `limbs`, and, for one result, bars at the foot of each panel
@@ -190,6 +191,49 @@ def joint_torques_figure(result, results=None, labels=None):
     return finish(figure, "Joint torques: actuators and inverse dynamics", styler, legend)
 
 
+def _joint_load_groups(result) -> dict[str, list[str]]:
+    """Joints grouped with their other side (crutch_grip -> [crutch_grip_r, crutch_grip_l]), the root's free
+    joint (ground_*, whose load is the pelvis residuals) left out."""
+    return _groups([j for j in result.joint_loads if not j.startswith("ground")])
+
+
+def _load_scales(result) -> tuple[float, float, str]:
+    """Divisors of the force and moment and the moment's unit: BW and BW·height (N·m without a height)."""
+    height = result.body_height_m
+    if height:
+        return result.body_weight_n, result.body_weight_n * height, "BW·height"
+    return result.body_weight_n, 1.0, "N·m"
+
+
+def joint_loads_figure(result, results=None, labels=None):
+    """Per joint the magnitude of its reaction force [BW] and moment [BW·height] on the child body (the
+    joint's load incl. its actuator torque, joint_loads.sto), both sides on one panel; None without joint
+    loads."""
+    styler = LineStyler(results or [result], labels)
+    groups = _joint_load_groups(result)
+    if not groups:
+        return None
+    figure = PanelFigure(2 * len(groups), 4)
+    for k, (joint, names) in enumerate(groups.items()):
+        force_ax, moment_ax = figure.axes[2 * k], figure.axes[2 * k + 1]
+        for ri, r in styler:
+            force_scale, moment_scale, moment_unit = _load_scales(r)
+            for n in names:
+                if n not in r.joint_loads:
+                    continue
+                load = r.joint_loads[n]["in_ground"]
+                for ax, values in (
+                    (force_ax, np.linalg.norm(load["force"], axis=1) / force_scale),
+                    (moment_ax, np.linalg.norm(load["moment"], axis=1) / moment_scale),
+                ):
+                    styler.plot(ax, ri, side_of(n), r.gait_cycle_percent, values)
+        _cycle_axes(force_ax, "|F| [BW]", f"{_title(joint)}: force")
+        _cycle_axes(moment_ax, f"|M| [{_load_scales(result)[2]}]", f"{_title(joint)}: moment")
+        for ax in (force_ax, moment_ax):
+            ax.set_ylim(bottom=0.0)
+    return finish(figure, "Joint loads on the child body (resultant force and moment)", styler)
+
+
 def activations_figure(result, results=None, labels=None):
     """MTG activations per joint: flexor (solid), extensor (dotted), in the colours of the sides; None
     without MTG."""
@@ -314,6 +358,7 @@ FIGURES = {
     "grf": grf_figure,
     "joint_angles": joint_angles_figure,
     "joint_torques": joint_torques_figure,
+    "joint_loads": joint_loads_figure,
     "activations": activations_figure,
     "residuals": residuals_figure,
     "convergence": convergence_figure,
@@ -327,6 +372,7 @@ def figure_stems(results) -> list[str]:
     applies = {
         "activations": all(r.activations for r in results),
         "mesh_error": all(r.mesh_error for r in results),
+        "joint_loads": all(r.joint_loads for r in results),
     }
     return [s for s in FIGURES if applies.get(s, True)]
 

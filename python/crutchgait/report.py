@@ -1,7 +1,7 @@
 """A one-page PDF report of a result (A3 landscape): what was solved and how it ended, the objective's
 terms, the physics checks and the convergence on top; below them one small panel per vertical ground
-reaction force (feet, crutches, all contacts), per joint torque, per OCP state and per OCP control, both
-sides of a joint on one panel in the colours of `limbs`, x axis the gait cycle."""
+reaction force (feet, crutches, all contacts), per joint torque, per joint reaction force, per OCP state and
+per OCP control, both sides of a joint on one panel in the colours of `limbs`, x axis the gait cycle."""
 
 from __future__ import annotations
 
@@ -24,6 +24,8 @@ PAGE = (16.54, 11.69)  # A3 landscape [in]
 COLUMNS = 12
 HEADER_ROWS = 2  # rows of the grid the summary panels take
 SIDE_MARK = re.compile(r"_[rl](?=_|$)")
+#: The joints whose loads crutch users' clinical problems come from (the summary's peak line).
+UPPER_BODY_JOINTS = ("crutch_grip", "wrist", "elbow", "shoulder", "back")
 
 
 def _series_groups(names) -> dict[str, list[str]]:
@@ -37,6 +39,10 @@ def _series_groups(names) -> dict[str, list[str]]:
 def _side(name: str) -> str:
     found = SIDE_MARK.search(name)
     return side_of(found.group(0)) if found else "centre"
+
+
+def _force_magnitude(result, joint: str) -> np.ndarray:
+    return np.linalg.norm(result.joint_loads[joint]["in_ground"]["force"], axis=1)
 
 
 def _series(result) -> list[tuple[str, np.ndarray, dict[str, np.ndarray]]]:
@@ -59,6 +65,16 @@ def _series(result) -> list[tuple[str, np.ndarray, dict[str, np.ndarray]]]:
                 f"{joint} net torque [N·m]",
                 result.gait_cycle_percent,
                 {n: result.torques_actuator[n] for n in names},
+            )
+        )
+    for joint, names in _series_groups(result.joint_loads).items():
+        if joint.startswith("ground"):  # the root's free joint: the pelvis residuals
+            continue
+        panels.append(
+            (
+                f"{joint} joint force [BW]",
+                result.gait_cycle_percent,
+                {n: _force_magnitude(result, n) / weight for n in names},
             )
         )
     for time, table, file in (
@@ -97,9 +113,16 @@ def _summary_text(result) -> str:
         "peak vertical force [BW]: "
         + ", ".join(f"{k} {v['vertical_bw']:.2f}" for k, v in m.get("peaks", {}).items()),
     ]
+    upper = {k: v for k, v in result.joint_load_peaks.items() if k.startswith(UPPER_BODY_JOINTS)}
+    if upper:
+        lines.append(
+            "peak joint force [BW]: " + ", ".join(f"{k} {v['force_bw']:.2f}" for k, v in upper.items())
+        )
     lines += [f"warning: {w}" for w in m.get("warnings", [])[:3]]
     lines.append("lines: injured side red solid, healthy side blue dashed, pelvis and trunk grey")
-    lines.append("x axes: gait cycle [%]; panels: vertical GRF, joint torques, OCP states, OCP controls")
+    lines.append(
+        "x axes: gait cycle [%]; panels: vertical GRF, joint torques, joint forces, OCP states, OCP controls"
+    )
     return "\n".join(lines)
 
 

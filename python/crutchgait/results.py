@@ -58,7 +58,8 @@ class Result:
     """A crutch-gait result folder. Arrays are sampled at `time` [s]; angles in rad, lengths in m, forces in
     N, moments in N m; `grf[contact]` holds 'force', 'point' (centre of pressure / tip) and 'torque' as
     (N, 3) world arrays (x forward, y up, z right); `body_loads[body]` the same per body the contact forces
-    act on (a foot's calcn and toes separately), as external_loads.xml applies them; `torques_actuator`
+    act on (a foot's calcn and toes separately), as external_loads.xml applies them; `joint_loads[joint]`
+    the load each joint applies to its child body (joint_loads.sto, docs/results.md); `torques_actuator`
     includes the passive joint torques, which `torques_passive` gives alone. `states` (at `state_time`) and
     `controls` (at `control_time`, the collocation points) are the OCP's variables by name, in SI units."""
 
@@ -97,6 +98,7 @@ class Result:
         self.contacts: list[dict] = list(self.metadata.get("contacts", []))
         self.grf = self._grf()
         self.body_loads = self._body_loads()
+        self.joint_loads = self._joint_loads()
         config_file = self.path / "config.toml"
         self.config_text = config_file.read_text() if config_file.is_file() else ""
 
@@ -153,6 +155,29 @@ class Result:
             return {}
         bodies = [b for c in self.contacts for b in c.get("bodies", [])]
         return self._wrenches("external_loads.mot", bodies)
+
+    def _joint_loads(self) -> dict[str, dict]:
+        """joint_loads.sto by joint: its child body, and 'in_ground' / 'in_child' each with 'force',
+        'moment' (about the joint centre) and 'point' (that centre) as (N, 3) arrays."""
+        _, columns = self._table("joint_loads.sto", required=False)
+        out: dict[str, dict] = {}
+        for name in columns:
+            prefix = _strip(name, "_in_ground_fx")
+            if prefix is None:
+                continue
+            joint, _, child = prefix.partition("_on_")
+            frames = {}
+            for key, frame in (("in_ground", "ground"), ("in_child", child)):
+                stem = f"{prefix}_in_{frame}_"
+                try:
+                    frames[key] = {
+                        quantity: np.column_stack([columns[f"{stem}{quantity[0]}{a}"] for a in "xyz"])
+                        for quantity in ("force", "moment", "point")
+                    }
+                except KeyError as e:
+                    raise ResultError(f"{self.path}/joint_loads.sto: '{joint}' lacks column {e}") from None
+            out[joint] = {"child": child, **frames}
+        return out
 
     # --- metadata ----------------------------------------------------------------------------------------
     @property
@@ -214,6 +239,18 @@ class Result:
         """The physics checks of the solution by name (value, limit, unit, passed, meaning); empty for results
         written before they existed."""
         return {c["name"]: c for c in self.metadata.get("physics_checks", [])}
+
+    @property
+    def joint_load_peaks(self) -> dict[str, dict]:
+        """Per joint the peak resultant force (`force_n`, `force_bw`, `force_gait_cycle_percent`) and moment
+        (`moment_nm`, `moment_bw_height`, `moment_gait_cycle_percent`) of joint_loads.sto, as result.json
+        lists them (BW = body weight, height = body height); empty for results without joint loads."""
+        return dict(self.metadata.get("joint_loads", {}).get("peaks", {}))
+
+    @property
+    def body_height_m(self) -> float | None:
+        """The subject's body height [m]; None when unknown (a run on a model file)."""
+        return self.metadata.get("joint_loads", {}).get("body_height_m")
 
     @property
     def body_weight_n(self) -> float:

@@ -152,6 +152,8 @@ TEST_CASE("writeResultFolder writes every file, with OpenSim headers and the doc
                         "grf.csv",
                         "torques.sto",
                         "torques.csv",
+                        "joint_loads.sto",
+                        "joint_loads.csv",
                         "external_loads.mot",
                         "external_loads.csv",
                         "external_loads.xml",
@@ -257,6 +259,35 @@ TEST_CASE("writeResultFolder writes every file, with OpenSim headers and the doc
     st.column("pelvis_tilt_residual");
   }
 
+  SUBCASE("joint_loads.sto: every joint in the child's frame and in ground, OpenSim JointReaction names") {
+    const Storage st = readStorage(dir / "joint_loads.sto");
+    CHECK(st.columns.size() == 1 + 18 * model.joints().size());
+    CHECK(st.columns[1] == "ground_pelvis_on_pelvis_in_pelvis_fx");
+    const int fy = st.column("shoulder_r_on_humerus_r_in_ground_fy");
+    CHECK(st.rows[7][fy] ==
+          r.joint_loads.values(7, r.joint_loads.column("shoulder_r_on_humerus_r_in_ground_fy")));
+    st.column("crutch_grip_l_on_crutch_l_in_crutch_l_mz");
+    st.column("back_on_torso_in_torso_px");
+    const auto j = nlohmann::json::parse(slurp(dir / "result.json"));
+    const auto& units = j["tables"]["joint_loads.sto"]["units"];
+    CHECK(units[fy] == "N");
+    CHECK(units[fy + 3] == "N m");
+    CHECK(units[fy + 6] == "m");
+    // Peaks: the largest resultant over the rows, in body weights and body weight x height.
+    const auto& knee = j["joint_loads"]["peaks"]["knee_r"];
+    const int fx = r.joint_loads.column("knee_r_on_tibia_r_in_ground_fx");
+    const double largest = r.joint_loads.values.middleCols<3>(fx).rowwise().norm().maxCoeff();
+    CHECK(knee["force_n"].get<double>() == largest);
+    CHECK(knee["force_bw"].get<double>() == doctest::Approx(largest / r.body_weight_n).epsilon(1e-14));
+    const double moment = r.joint_loads.values.middleCols<3>(fx + 3).rowwise().norm().maxCoeff();
+    CHECK(knee["moment_bw_height"].get<double>() ==
+          doctest::Approx(moment / (r.body_weight_n * r.body_height_m)).epsilon(1e-14));
+    CHECK(knee["force_gait_cycle_percent"].get<double>() >= 0.0);
+    CHECK(knee["moment_gait_cycle_percent"].get<double>() <= 100.0);
+    CHECK(j["joint_loads"]["body_height_m"] == r.body_height_m);
+    CHECK(largest > 0.1 * r.body_weight_n);  // the synthetic motion loads the knee: the check is not vacuous
+  }
+
   SUBCASE("CSV twins: the same numbers, units in the column names") {
     const Storage mot = readStorage(dir / "coordinates.mot");
     const Csv csv = readCsv(dir / "coordinates.csv");
@@ -305,8 +336,8 @@ TEST_CASE("writeResultFolder writes every file, with OpenSim headers and the doc
                             "objective",      "objective_terms", "solve_time_s", "nlp_evaluation_time_s",
                             "body_weight_n",  "system_weight_n", "distance_m",   "config",
                             "versions",       "solver",          "history",      "worst_violations",
-                            "peaks",          "mean_grf",        "files",        "contacts",
-                            "tables",         "not_written"})
+                            "peaks",          "mean_grf",        "joint_loads",  "files",
+                            "contacts",       "tables",          "not_written"})
       CHECK_MESSAGE(j.contains(key), key);
     CHECK(j["format_version"] == kResultFormatVersion);
     CHECK(j["success"] == true);
@@ -403,7 +434,7 @@ TEST_CASE("phase junctions are written once so OpenSim sees strictly increasing 
   };
   r.time = duplicate(r.time);
   for (auto* s : {&r.coordinates, &r.speeds, &r.accelerations, &r.joint_torques_id, &r.joint_torques_actuator,
-                  &r.residuals})
+                  &r.residuals, &r.joint_loads})
     s->values = duplicate(s->values);
   for (auto& c : r.contacts) {
     c.force = duplicate(c.force), c.point = duplicate(c.point), c.torque = duplicate(c.torque);

@@ -88,6 +88,9 @@ def test_quiet_prints_the_summary_only_the_same_in_both_programs(cli, tmp_path):
     assert p.returncode == 3, p.stderr  # 3 iterations: no convergence
     assert p.stdout == _core.run_summary(str(tmp_path / "run")), p.stdout
     assert "status: maximum iterations after 3 iterations" in p.stdout
+    loads = next(line for line in p.stdout.splitlines() if line.startswith("peak joint loads"))
+    assert all(f" {joint}_r " in loads for joint in ("crutch_grip", "wrist", "elbow", "shoulder")), loads
+    assert " back " in loads and "knee" not in loads, loads
     assert p.stdout.endswith(f"result: {tmp_path / 'run'}\n")
 
 

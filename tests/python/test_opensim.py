@@ -11,6 +11,9 @@ Two real (coarse, few-iteration) solves leave result folders: a 2D swing-through
 - OpenSim's InverseDynamicsSolver at the exact q, qdot, qddot of the result with those loads reproduces
   torques.sto (inverse-dynamics torques and pelvis residuals) on every coordinate and every row within
   1e-6 N m;
+- OpenSim's JointReaction analysis, with those loads and every coordinate's generalized force applied
+  through CoordinateActuators at the result's q and qdot, reproduces joint_loads.sto (every joint, in the
+  child's frame and in ground, every row) within 1e-8 (N, N m, m) + 1e-12 relative;
 - the exported model.osim loads with opensim.Model and initSystem(); with the .mot applied through
   OpenSim's own degree conversion, body origins, orientations, markers and the centre of mass in ground
   match our forward kinematics to 1e-9 at sample frames;
@@ -78,6 +81,13 @@ def _expected_columns(folder) -> dict[str, dict[str, np.ndarray]]:
         "mtg_components.sto": r.mtg_components,
     }
     expected["trajectory.sto"] = _trajectory_columns(folder, r)
+    expected["joint_loads.sto"] = {
+        f"{joint}_on_{load['child']}_in_{frame}_{quantity[0]}{axis}": load[key][quantity][:, a]
+        for joint, load in r.joint_loads.items()
+        for key, frame in (("in_child", load["child"]), ("in_ground", "ground"))
+        for quantity in ("force", "moment", "point")
+        for a, axis in enumerate("xyz")
+    }
     # The OCP's own variables are not part of the Result object: compare with the plain reader.
     for stem in ("states.sto", "controls.sto"):
         _, columns, data = read_storage(folder / stem)
@@ -493,3 +503,125 @@ def test_exported_joints_move_as_ours_in_opensim(name, tmp_path):
         # Masses, centres of mass and inertias (about the com, body axes) as OpenSim reads them.
         kinetic = model.getMatterSubsystem().calcKineticEnergy(state)
         assert kinetic == pytest.approx(ours.kinetic_energy(q, qd), rel=1e-12)
+
+
+JOINT_LOAD_TOLERANCE = 1e-8  # N, N m, m: OpenSim's JointReaction against joint_loads.sto, absolute ...
+JOINT_LOAD_RELATIVE = 1e-12  # ... plus this share of the value (measured: 9e-13 N at most, loads to 674 N)
+
+
+def _model_with_generalized_forces(folder):
+    """model.osim with external_loads.xml and a CoordinateActuator on each pelvis coordinate too, so that
+    every coordinate's generalized force can be applied (the pelvis's are the residuals)."""
+    model, _ = _model_with_external_loads(folder)
+    actuated = set(_actuators(model))
+    for c in list(model.getCoordinateSet()):
+        if c.getName() not in actuated:
+            actuator = osim.CoordinateActuator(c.getName())
+            actuator.setName(f"{c.getName()}_residual")
+            actuator.setOptimalForce(1.0)
+            model.addForce(actuator)
+    return model
+
+
+def _joint_reaction_analysis(model, loads: dict) -> osim.JointReaction:
+    """OpenSim's JointReaction for every joint of joint_loads.sto, on the child, in the child's frame and in
+    ground (the two blocks of our file)."""
+    analysis = osim.JointReaction(model)
+    analysis.setName("joint_reaction")
+    joints, on, frames = osim.ArrayStr(), osim.ArrayStr(), osim.ArrayStr()
+    for joint in loads:
+        for frame in ("child", "ground"):
+            joints.append(joint)
+            on.append("child")
+            frames.append(frame)
+    analysis.setJointNames(joints)
+    analysis.setOnBody(on)
+    analysis.setInFrame(frames)
+    model.addAnalysis(analysis)
+    return analysis
+
+
+def test_opensim_joint_reaction_reproduces_our_joint_loads(folder, tmp_path):
+    """OpenSim's JointReaction analysis on the exported model with external_loads.xml, at the result's q and
+    qdot, with every coordinate's generalized force of torques.sto applied through CoordinateActuators
+    (inverse-dynamics torques and pelvis residuals, so that OpenSim's forward dynamics gives the result's
+    qddot), reproduces joint_loads.sto: every joint, both frames, every column and row."""
+    r = crutchgait.load_result(folder)
+    assert r.joint_loads, "the folder has no joint_loads.sto"
+    model = _model_with_generalized_forces(folder)
+    analysis = _joint_reaction_analysis(model, r.joint_loads)
+    state = model.initSystem()
+    coordinates = list(model.getCoordinateSet())
+    assert {j.getName() for j in model.getJointSet()} == set(r.joint_loads)  # every joint of the model
+    speed_index = _speed_indices(model, state)
+    forces = model.getForceSet()
+    generalized = {f"{n}_actuator": v for n, v in r.torques_id.items()}
+    generalized |= {f"{n}_residual": v for n, v in r.residuals.items()}
+    actuators = {name: osim.CoordinateActuator.safeDownCast(forces.get(name)) for name in generalized}
+    for actuator in actuators.values():
+        actuator.overrideActuation(state, True)
+    for k, t in enumerate(r.time):
+        state.setTime(t)
+        for c in coordinates:
+            c.setValue(state, r.coordinates[c.getName()][k], False)
+            c.setSpeedValue(state, r.speeds[c.getName()][k])
+        for name, actuator in actuators.items():
+            actuator.setOverrideActuation(state, float(generalized[name][k]))
+        model.realizeAcceleration(state)
+        udot = state.getUDot().to_numpy()
+        for c in coordinates:  # the forces reproduce the result's motion
+            theirs, ours = udot[speed_index[c.getName()]], r.accelerations[c.getName()][k]
+            assert theirs == pytest.approx(ours, rel=1e-7, abs=1e-7), f"{c.getName()} qddot at t = {t}"
+        if k == 0:
+            analysis.begin(state)
+        analysis.step(state, k)
+    analysis.end(state)
+    precision, g_format = osim.IO.GetPrecision(), osim.IO.GetGFormatForDoubleOutput()
+    osim.IO.SetGFormatForDoubleOutput(False)
+    osim.IO.SetPrecision(17)  # "%25.17lf" (OpenSim's default keeps 8 decimals)
+    try:
+        analysis.printResults("opensim", str(tmp_path), -1, ".sto")
+    finally:
+        osim.IO.SetPrecision(precision)
+        osim.IO.SetGFormatForDoubleOutput(g_format)
+    _, theirs_columns, theirs = read_storage(tmp_path / "opensim_joint_reaction_ReactionLoads.sto")
+    _, our_columns, ours = read_storage(folder / "joint_loads.sto")
+    assert theirs_columns == our_columns  # same names, same order
+    np.testing.assert_allclose(theirs[:, 0], ours[:, 0], rtol=0, atol=1e-16)
+    for j, name in enumerate(our_columns[1:], start=1):
+        np.testing.assert_allclose(
+            theirs[:, j], ours[:, j], rtol=JOINT_LOAD_RELATIVE, atol=JOINT_LOAD_TOLERANCE, err_msg=name
+        )
+
+
+def test_opensim_joint_reaction_includes_the_coordinate_actuators_torque(tmp_path):
+    """The convention joint_loads.sto follows: a pendulum held still by a CoordinateActuator against gravity
+    has, in OpenSim's JointReaction, the actuator's torque as the reaction moment about the pin axis and
+    the weight as the force."""
+    mass, arm, g = 2.0, 0.3, 9.80665
+    model = osim.Model()
+    model.setGravity(osim.Vec3(0, -g, 0))
+    body = osim.Body("arm", mass, osim.Vec3(arm, 0, 0), osim.Inertia(0.01, 0.01, 0.01))
+    model.addBody(body)
+    origin = osim.Vec3(0)
+    pin = osim.PinJoint("pin", model.getGround(), origin, origin, body, origin, origin)
+    model.addJoint(pin)
+    actuator = osim.CoordinateActuator(pin.get_coordinates(0).getName())
+    actuator.setName("holding")
+    model.addForce(actuator)
+    analysis = _joint_reaction_analysis(model, {"pin": None})
+    state = model.initSystem()
+    holding = mass * g * arm
+    actuator = osim.CoordinateActuator.safeDownCast(model.getForceSet().get("holding"))
+    actuator.overrideActuation(state, True)
+    actuator.setOverrideActuation(state, holding)
+    model.realizeAcceleration(state)
+    assert abs(state.getUDot().get(0)) < 1e-12  # held still
+    analysis.begin(state)
+    analysis.step(state, 0)
+    analysis.end(state)
+    analysis.printResults("pendulum", str(tmp_path), -1, ".sto")
+    _, columns, data = read_storage(tmp_path / "pendulum_joint_reaction_ReactionLoads.sto")
+    row = dict(zip(columns, data[0], strict=True))
+    assert row["pin_on_arm_in_ground_mz"] == pytest.approx(holding, rel=1e-7)
+    assert row["pin_on_arm_in_ground_fy"] == pytest.approx(mass * g, rel=1e-7)

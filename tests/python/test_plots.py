@@ -155,6 +155,26 @@ def test_torques_in_newton_metres_and_per_kilogram(results):
     plt.close(fig)
 
 
+def test_joint_loads_force_in_body_weights_moment_in_body_weight_heights(results):
+    r, _ = results
+    fig = plots.joint_loads_figure(r)
+    titles = _titles(fig)
+    groups = {base_name(j) for j in r.joint_loads if not j.startswith("ground")}
+    assert len(titles) == 2 * len(groups)  # a force and a moment panel per joint, the root's left out
+    assert {"crutch grip: force", "wrist: moment", "shoulder: force", "back: moment"} <= set(titles)
+    shoulder = next(ax for ax in fig.axes if ax.get_title() == "shoulder: force")
+    assert shoulder.get_ylabel() == "|F| [BW]"
+    force = np.linalg.norm(r.joint_loads["shoulder_l"]["in_ground"]["force"], axis=1)
+    assert _line(shoulder, "healthy side (left)").get_ydata() == pytest.approx(force / r.body_weight_n)
+    knee = next(ax for ax in fig.axes if ax.get_title() == "knee: moment")
+    assert knee.get_ylabel() == "|M| [BW·height]"
+    moment = np.linalg.norm(r.joint_loads["knee_r"]["in_ground"]["moment"], axis=1)
+    expected = moment / (r.body_weight_n * r.body_height_m)
+    assert _line(knee, "injured side (right)").get_ydata() == pytest.approx(expected)
+    assert any(t.startswith("injured side (right)") for t in _legend(fig))
+    plt.close(fig)
+
+
 def test_empty_residual_panels_are_dropped(results):
     r, _ = results
     fig = plots.residuals_figure(r)

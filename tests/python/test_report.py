@@ -1,5 +1,5 @@
 """The one-page report: a single PDF page with the summary, objective terms, physics checks, convergence
-and a panel for every vertical GRF, joint torque, state and control of the result."""
+and a panel for every vertical GRF, joint torque, joint force, state and control of the result."""
 
 import re
 
@@ -41,6 +41,9 @@ def test_a_panel_per_state_and_control(result):
     hip = fig.axes[titles.index("hip flexion [rad]")]
     assert len(hip.lines) == 2
     assert {"vertical GRF, foot [BW]", "vertical GRF, crutch [BW]", "vertical GRF, all [BW]"} <= set(titles)
+    shoulder = fig.axes[titles.index("shoulder joint force [BW]")]  # a joint's load, both sides
+    assert len(shoulder.lines) == 2
+    assert "crutch grip joint force [BW]" in titles and "ground pelvis joint force [BW]" not in titles
     plt.close(fig)
 
 

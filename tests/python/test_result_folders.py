@@ -86,6 +86,7 @@ def test_overwrite_leaves_none_of_the_earlier_runs_files(cli, solve_program, con
     assert p.returncode == 3, p.stderr
     meta = assert_complete(earlier)
     assert meta["status"] == "maximum iterations"
+    assert {"joint_loads.sto", "joint_loads.csv"} <= set(meta["files"])  # written unconverged too
     assert not list(earlier.glob("activations.*")) and not (earlier / "plots").exists()
     assert not (earlier / ".crutchgait-run").exists()
 

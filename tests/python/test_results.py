@@ -46,6 +46,43 @@ def test_round_trip_same_arrays(written):
     assert r.objective == pytest.approx(a["objective"], rel=1e-15)
 
 
+def test_joint_loads_read_by_joint_with_peaks_and_the_root_joint_carrying_the_residuals(written):
+    folder, _ = written
+    r = crutchgait.load_result(folder)
+    _, columns, data = crutchgait.results.read_storage(folder / "joint_loads.sto")
+    model = r.model()
+    assert set(r.joint_loads) == {b["joint"] for b in model.bodies}  # every joint
+    assert len(columns) == 1 + 18 * len(r.joint_loads)
+    shoulder = r.joint_loads["shoulder_r"]
+    assert shoulder["child"] == "humerus_r"
+    column = columns.index("shoulder_r_on_humerus_r_in_humerus_r_my")
+    np.testing.assert_array_equal(shoulder["in_child"]["moment"][:, 1], data[:, column])
+    for load in r.joint_loads.values():
+        ground, child = load["in_ground"], load["in_child"]
+        for quantity in ("force", "moment"):  # one load, two frames: the same magnitude
+            np.testing.assert_allclose(
+                np.linalg.norm(ground[quantity], axis=1),
+                np.linalg.norm(child[quantity], axis=1),
+                rtol=1e-12,
+                atol=1e-9,
+            )
+        assert np.ptp(child["point"], axis=0).max() == 0.0  # the joint centre is fixed in the child
+    # The pelvis translations run along the ground's axes: the root joint's force is their residuals.
+    root = r.joint_loads["ground_pelvis"]["in_ground"]["force"]
+    for a, axis in enumerate("xyz"):
+        if f"pelvis_t{axis}" in r.residuals:
+            np.testing.assert_allclose(root[:, a], r.residuals[f"pelvis_t{axis}"], rtol=1e-12, atol=1e-9)
+    peak = r.joint_load_peaks["knee_r"]
+    force = np.linalg.norm(r.joint_loads["knee_r"]["in_ground"]["force"], axis=1)
+    assert peak["force_bw"] == pytest.approx(force.max() / r.body_weight_n, rel=1e-12)
+    assert peak["force_gait_cycle_percent"] == pytest.approx(r.gait_cycle_percent[np.argmax(force)])
+    moment = np.linalg.norm(r.joint_loads["knee_r"]["in_ground"]["moment"], axis=1)
+    assert peak["moment_bw_height"] == pytest.approx(
+        moment.max() / (r.body_weight_n * r.body_height_m), rel=1e-12
+    )
+    assert r.body_height_m == 1.60  # the reference woman
+
+
 def test_coordinates_are_radians_although_the_mot_is_in_degrees(written):
     folder, a = written
     r = crutchgait.load_result(folder)

@@ -294,6 +294,12 @@ multibody::ModelSpec modelSpecFor(const GaitConfig& config, const std::string& b
   return biomech::buildHumanModelSpec(subject, config.model.dimension, crutch);
 }
 
+double subjectHeight(const ModelConfig& m) {
+  if (!m.file.empty()) return 0.0;
+  if (m.subject == "custom") return m.height;
+  return biomech::referenceSubject(m.subject).height_m;
+}
+
 transcription::Mesh scheduleMesh(const std::vector<double>& schedule_edges, int intervals, int degree) {
   std::vector<double> edges = schedule_edges;
   edges.insert(edges.begin(), 0.0);

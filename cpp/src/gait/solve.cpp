@@ -10,6 +10,7 @@
 
 #include "crutchgait/gait/continuation.hpp"
 #include "crutchgait/gait/guess.hpp"
+#include "crutchgait/gait/joint_loads.hpp"
 #include "crutchgait/gait/physical_dynamics.hpp"
 #include "crutchgait/gait/physics_checks.hpp"
 #include "crutchgait/multibody.hpp"
@@ -97,6 +98,7 @@ GaitResult gaitResultFrom(const GaitProblem& g, const nlp::OcpResult& ocp) {
   r.ocp = ocp;
   r.body_weight_n = g.body_weight;
   r.system_weight_n = g.system_weight;
+  r.body_height_m = subjectHeight(g.config.model);
   r.versions = versions();
   if (ocp.phases.empty()) return r;
   const nlp::PhaseSolution& p = ocp.phases[0];
@@ -115,6 +117,7 @@ GaitResult gaitResultFrom(const GaitProblem& g, const nlp::OcpResult& ocp) {
   r.joint_torques_actuator = series(actuated, n);
   r.joint_torques_passive = series(actuated, n);
   r.residuals = series(root, n);
+  r.joint_loads = jointLoadSeries(m, n);
   std::visit([&](const auto& a) { a.prepareResult(r, n); }, g.actuation);
   const auto zeros = [n] { return Eigen::MatrixXd::Zero(n, 3); };
   for (const Contact& c : g.contacts.contacts) {
@@ -134,6 +137,7 @@ GaitResult gaitResultFrom(const GaitProblem& g, const nlp::OcpResult& ocp) {
     multibody::forwardKinematics<double>(m, data, q, qd, Eigen::VectorXd::Zero(l.nq));
     evaluateContacts(m, data, g.contacts, contact);
     const Eigen::VectorXd tau = multibody::inverseDynamics<double>(m, data, q, qd, qdd, contact.external);
+    recordJointLoads(m, data, contact.external, r.joint_loads, k);
     r.coordinates.values.row(k) = q.transpose();
     r.speeds.values.row(k) = qd.transpose();
     r.accelerations.values.row(k) = qdd.transpose();

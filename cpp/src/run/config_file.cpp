@@ -13,6 +13,7 @@
 
 #include "crutchgait/biomech/human_model.hpp"
 #include "crutchgait/gait/pattern.hpp"
+#include "crutchgait/gait/problem.hpp"
 #include "crutchgait/io/closest_name.hpp"
 #include "crutchgait/io/xml_text.hpp"
 #include "crutchgait/user_file.hpp"
@@ -548,13 +549,6 @@ void rejectWhatTheModelFileDecides(const std::string& file, const std::string& k
                                key + " out");
 }
 
-/// Body height [m] of the configured subject, or 0 when a model file decides.
-double subjectHeight(const gait::ModelConfig& m) {
-  if (!m.file.empty()) return 0.0;
-  if (m.subject == "custom") return m.height;
-  return biomech::referenceSubject(m.subject).height_m;
-}
-
 /// The least vertical load [body weights] the contacts in stance can carry within their weight-bearing limits
 /// while the healthy foot swings (sampled over its swing).
 double supportCapacity(const GaitConfig& c) {
@@ -603,7 +597,7 @@ void validateConfig(const GaitConfig& c, const std::string& file) {
           "is set, but model.subject is '" + m.subject +
               "': set model.subject = \"custom\" to give your own mass");
   }
-  const double height = subjectHeight(m);
+  const double height = gait::subjectHeight(m);
   if (height > 0.0) {
     // With legs of length L (hip height ~0.53 H) and the pelvis no lower than 0.8 L, the feet reach at most
     // 0.6 L ahead of and behind the hip: a stride beyond 2.4 L cannot be walked.

@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <variant>
 
+#include "crutchgait/gait/joint_loads.hpp"
 #include "crutchgait/gait/physics_checks.hpp"
 #include "crutchgait/gait/problem.hpp"
 #include "crutchgait/io/model_file.hpp"
@@ -168,6 +169,12 @@ Table torquesTable(const GaitResult& r, const multibody::Model& model) {
   addAll(r.joint_torques_passive, "joint_torques_passive", "_passive");
   addAll(r.residuals, "residuals", "_residual");
   return t.build();
+}
+
+/// Units of a joint_loads.sto column by its component suffix (_fx.._fz, _mx.._mz, _px.._pz).
+std::string jointLoadUnit(const std::string& name) {
+  const char kind = name.size() >= 2 ? name[name.size() - 2] : ' ';
+  return kind == 'f' ? "N" : kind == 'm' ? "N m" : "m";
 }
 
 /// The OCP's own variables (states at the state nodes, or controls at the collocation points) of all
@@ -442,6 +449,32 @@ Json contactSummaries(const GaitResult& r, Json& peaks, Json& mean_grf) {
   return contacts;
 }
 
+/// Per joint its peak resultant force [BW] and moment [BW x height] and where in the cycle they occur.
+Json jointLoadsJson(const GaitResult& r) {
+  Json peaks = Json::object();
+  for (const gait::JointLoadPeak& p : gait::jointLoadPeaks(r))
+    peaks[p.joint] = {{"force_n", number(p.force_n)},
+                      {"force_bw", number(p.force_bw)},
+                      {"force_gait_cycle_percent", number(p.force_percent)},
+                      {"moment_nm", number(p.moment_nm)},
+                      {"moment_bw_height", number(p.moment_bw_height)},
+                      {"moment_gait_cycle_percent", number(p.moment_percent)}};
+  return {{"file", "joint_loads.sto"},
+          {"convention",
+           "the load each joint applies to its child body at the joint centre: constraint force and "
+           "moment plus the joint's actuator and passive torques (as OpenSim's JointReaction with the "
+           "torques as CoordinateActuators); peaks of the resultant force and moment magnitudes"},
+          {"body_weight_n", number(r.body_weight_n)},
+          {"body_height_m", r.body_height_m > 0.0 ? number(r.body_height_m) : Json(nullptr)},
+          {"units",
+           {{"force_n", "N"},
+            {"force_bw", "body weights (body mass x g, crutches excluded)"},
+            {"moment_nm", "N m"},
+            {"moment_bw_height", "body weight x body height"},
+            {"gait_cycle_percent", "% of the cycle"}}},
+          {"peaks", peaks}};
+}
+
 /// Every table's columns and units, so readers convert without knowing the model.
 Json tablesJson(const std::vector<Table>& tables) {
   Json out = Json::object();
@@ -599,6 +632,7 @@ Json resultDocument(const GaitResult& r, const multibody::Model& model, const st
           {"contacts", contacts},
           {"peaks", peaks},
           {"mean_grf", mean_grf},
+          {"joint_loads", jointLoadsJson(r)},
           {"physics_checks", physicsChecksJson(r)},
           {"joint_limits", jointLimitsJson(r)},
           {"mesh", meshJson(r)},
@@ -661,6 +695,7 @@ std::vector<Table> resultTables(const GaitResult& r, const multibody::Model& mod
   tables.push_back(grfTable(r));
   tables.push_back(bodyLoadsTable(r));
   tables.push_back(torquesTable(r, model));
+  if (!r.joint_loads.empty()) tables.push_back(seriesTable("joint_loads", r, r.joint_loads, jointLoadUnit));
   if (!r.activations.empty())
     tables.push_back(seriesTable("activations", r, r.activations, [](const std::string&) { return ""; }));
   if (!r.mtg_components.empty())

@@ -109,6 +109,26 @@ void meshLines(std::ostream& out, const Json& d) {
       << " (rad, m, or per s)\n";
 }
 
+/// The loads crutch users' clinical problems come from: grip, wrist, elbow, shoulder and lumbar ("back").
+bool upperBodyJoint(const std::string& joint) {
+  for (const char* prefix : {"crutch_grip", "wrist", "elbow", "shoulder", "back"})
+    if (joint.rfind(prefix, 0) == 0) return true;
+  return false;
+}
+
+void jointLoadsLine(std::ostream& out, const Json& loads) {
+  const Json peaks = loads.is_object() ? loads.value("peaks", Json::object()) : Json::object();
+  const char* separator = " ";
+  for (const auto& peak : peaks.items()) {
+    if (!upperBodyJoint(peak.key())) continue;
+    if (*separator == ' ') out << "peak joint loads [body weights; body weight x height]:";
+    out << separator << peak.key() << " " << num(peak.value(), "force_bw", "%.2f") << "; "
+        << num(peak.value(), "moment_bw_height", "%.3f");
+    separator = ", ";
+  }
+  if (*separator == ',') out << "\n";
+}
+
 }  // namespace
 
 std::string runSummary(const Json& d, const std::string& folder) {
@@ -119,6 +139,7 @@ std::string runSummary(const Json& d, const std::string& folder) {
       << " s)\n";
   objectiveLine(out, d);
   peaksLine(out, d.value("peaks", Json::object()));
+  jointLoadsLine(out, d.value("joint_loads", Json::object()));
   checksLines(out, d.value("physics_checks", Json::array()));
   meshLines(out, d);
   for (const Json& w : d.value("warnings", Json::array())) out << "warning: " << w.get<std::string>() << "\n";

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "crutchgait/biomech/human_model.hpp"
+#include "crutchgait/gait/joint_loads.hpp"
 #include "crutchgait/multibody.hpp"
 
 namespace crutchgait::testing {
@@ -142,6 +143,7 @@ gait::GaitResult syntheticGaitResult(const SyntheticResultOptions& options) {
       model.bodies()[model.bodyIndex("crutch_r")].mass + model.bodies()[model.bodyIndex("crutch_l")].mass;
   r.system_weight_n = model.totalMass() * g;
   r.body_weight_n = (model.totalMass() - crutch_mass) * g;
+  r.body_height_m = biomech::referenceSubject(options.subject).height_m;
   r.distance_m = r.config.gait.speed * duration;
 
   std::vector<std::string> coords, actuated, pelvis;
@@ -153,6 +155,7 @@ gait::GaitResult syntheticGaitResult(const SyntheticResultOptions& options) {
   r.coordinates = series(coords, n), r.speeds = series(coords, n), r.accelerations = series(coords, n);
   r.joint_torques_id = series(actuated, n), r.joint_torques_actuator = series(actuated, n);
   r.residuals = series(pelvis, n);
+  r.joint_loads = gait::jointLoadSeries(model, n);
   const std::vector<ContactSite> sites = contactSites(model, r.config.gait.injured_side);
   for (const ContactSite& s : sites)
     r.contacts.push_back({s.name, s.kind, s.side, s.role, Eigen::MatrixXd::Zero(n, 3),
@@ -181,8 +184,9 @@ gait::GaitResult syntheticGaitResult(const SyntheticResultOptions& options) {
     }
     // Shift every contact point forward by the same dx so the pelvis tilt residual vanishes (the residual
     // is affine in dx): the forces then carry the moments too, as on a real cycle.
+    std::vector<ExternalForce<double>> external;
     const auto residualOf = [&](double dx) {
-      std::vector<ExternalForce<double>> external;
+      external.clear();
       for (size_t c = 0; c < sites.size(); ++c) {
         const Vec3 world = points[c] + Vec3(dx, 0.0, 0.0);
         const multibody::BodyFrame& f = model.bodyFrames()[sites[c].body];
@@ -201,6 +205,7 @@ gait::GaitResult syntheticGaitResult(const SyntheticResultOptions& options) {
     multibody::forwardKinematics<double>(model, data, q);
     const double dx = r1 != r0 ? -r0 / (r1 - r0) : 0.0;
     const Eigen::VectorXd tau = residualOf(dx);
+    gait::recordJointLoads(model, data, external, r.joint_loads, k);
     for (size_t c = 0; c < sites.size(); ++c) {
       r.contacts[c].force.row(k) = forces[c].transpose();
       r.contacts[c].point.row(k) = (points[c] + Vec3(dx, 0.0, 0.0)).transpose();

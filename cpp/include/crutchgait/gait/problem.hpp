@@ -86,6 +86,8 @@ std::unique_ptr<GaitProblem> buildGaitProblem(const GaitConfig& config, const st
 
 /// The model of a configuration (subject, custom subject or model file, in the configured dimension).
 multibody::ModelSpec modelSpecFor(const GaitConfig& config, const std::string& base_dir = ".");
+/// Body height [m] of the configured subject (reference or custom); 0 when a model file decides the model.
+double subjectHeight(const ModelConfig& model);
 
 /// The coordinates the joints drive: every one but the pelvis's six (the root, moved by residuals only).
 std::vector<int> actuatedCoordinates(const multibody::Model& model);

@@ -59,12 +59,15 @@ struct GaitResult {
   TimeSeries joint_torques_actuator;  ///< what the actuators produce, passive torques included [N m]
   TimeSeries joint_torques_passive;   ///< its passive part: range-limit torques and damping [N m]
   TimeSeries residuals;               ///< pelvis residual forces/moments [N, N m]
+  /// Every joint's load on its child (joint_loads.hpp): OpenSim JointReaction names, N, N m, m.
+  TimeSeries joint_loads;
   TimeSeries activations;     ///< MTG activations, "<coordinate>:flexion" style names; empty otherwise
   TimeSeries mtg_components;  ///< MTG active/passive torque components [N m]; empty otherwise
   std::vector<ContactTrajectory> contacts;
 
   double body_weight_n = 0.0;                            ///< body mass x g
   double system_weight_n = 0.0;                          ///< body plus crutches x g
+  double body_height_m = 0.0;                            ///< the subject's; 0 = unknown (a model file)
   double distance_m = 0.0;                               ///< forward distance travelled over the cycle
   std::map<std::string, std::string> versions;           ///< crutchgait, Ipopt, compiler, ...
   std::map<std::string, ocp::Bounds> coordinate_bounds;  ///< the problem's path bounds of each coordinate
