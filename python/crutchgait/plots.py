@@ -191,10 +191,16 @@ def joint_torques_figure(result, results=None, labels=None):
     return finish(figure, "Joint torques: actuators and inverse dynamics", styler, legend)
 
 
+#: The joints' panel order: from the crutch up the arm, the lumbar joint, down the leg; others after these.
+JOINT_LOAD_ORDER = ("crutch_grip", "wrist", "elbow", "shoulder", "back", "hip", "knee", "ankle", "mtp")
+
+
 def _joint_load_groups(result) -> dict[str, list[str]]:
-    """Joints grouped with their other side (crutch_grip -> [crutch_grip_r, crutch_grip_l]), the root's free
-    joint (ground_*, whose load is the pelvis residuals) left out."""
-    return _groups([j for j in result.joint_loads if not j.startswith("ground")])
+    """Joints grouped with their other side (crutch_grip -> [crutch_grip_r, crutch_grip_l]) in the order of
+    JOINT_LOAD_ORDER, the root's free joint (ground_*, whose load is the pelvis residuals) left out."""
+    groups = _groups([j for j in result.joint_loads if not j.startswith("ground")])
+    rank = {name: k for k, name in enumerate(JOINT_LOAD_ORDER)}
+    return dict(sorted(groups.items(), key=lambda item: rank.get(item[0], len(rank))))
 
 
 def _load_scales(result) -> tuple[float, float, str]:
@@ -213,7 +219,7 @@ def joint_loads_figure(result, results=None, labels=None):
     groups = _joint_load_groups(result)
     if not groups:
         return None
-    figure = PanelFigure(2 * len(groups), 4)
+    figure = PanelFigure(2 * len(groups), 4, PanelGrid(column_gap=1.1))
     for k, (joint, names) in enumerate(groups.items()):
         force_ax, moment_ax = figure.axes[2 * k], figure.axes[2 * k + 1]
         for ri, r in styler:

@@ -161,7 +161,8 @@ def test_joint_loads_force_in_body_weights_moment_in_body_weight_heights(results
     titles = _titles(fig)
     groups = {base_name(j) for j in r.joint_loads if not j.startswith("ground")}
     assert len(titles) == 2 * len(groups)  # a force and a moment panel per joint, the root's left out
-    assert {"crutch grip: force", "wrist: moment", "shoulder: force", "back: moment"} <= set(titles)
+    assert titles[:4] == ["crutch grip: force", "crutch grip: moment", "wrist: force", "wrist: moment"]
+    assert {"shoulder: force", "back: moment", "knee: force"} <= set(titles)
     shoulder = next(ax for ax in fig.axes if ax.get_title() == "shoulder: force")
     assert shoulder.get_ylabel() == "|F| [BW]"
     force = np.linalg.norm(r.joint_loads["shoulder_l"]["in_ground"]["force"], axis=1)
