@@ -118,8 +118,14 @@ TEST_CASE("joint reactions equal the summed Newton-Euler equations of each child
 
 TEST_CASE("joint reactions equal the summed Newton-Euler equations of each child subtree: human models") {
   const biomech::Subject subject = biomech::referenceSubject("female_160cm_60kg");
-  for (biomech::Dimension d : {biomech::Dimension::D2, biomech::Dimension::D2_5, biomech::Dimension::D3})
-    checkAgainstBodySums(Model(biomech::buildHumanModelSpec(subject, d)), 11);
+  for (biomech::Dimension d : {biomech::Dimension::D2, biomech::Dimension::D2_5, biomech::Dimension::D3}) {
+    const Model model(biomech::buildHumanModelSpec(subject, d));
+    // Every joint the clinical questions of crutch gait ask about is a joint of every model.
+    for (const char* joint : {"crutch_grip", "wrist", "elbow", "shoulder", "hip", "knee", "ankle", "mtp"})
+      for (const char* side : {"_r", "_l"}) CHECK_NOTHROW(model.jointIndex(std::string(joint) + side));
+    CHECK_NOTHROW(model.jointIndex("back"));  // lumbar
+    checkAgainstBodySums(model, 11);
+  }
   biomech::HumanModelOptions free_wrists;
   free_wrists.free_wrists = true;
   checkAgainstBodySums(Model(biomech::buildHumanModelSpec(subject, biomech::Dimension::D3, {}, free_wrists)),

@@ -176,6 +176,17 @@ def test_joint_loads_force_in_body_weights_moment_in_body_weight_heights(results
     plt.close(fig)
 
 
+def test_joint_load_moments_in_newton_metres_when_the_height_is_unknown(results, monkeypatch):
+    r, _ = results
+    monkeypatch.setitem(r.metadata["joint_loads"], "body_height_m", None)  # a run on a model file
+    fig = plots.joint_loads_figure(r)
+    knee = next(ax for ax in fig.axes if ax.get_title() == "knee: moment")
+    assert knee.get_ylabel() == "|M| [N·m]"
+    moment = np.linalg.norm(r.joint_loads["knee_r"]["in_ground"]["moment"], axis=1)
+    assert _line(knee, "injured side (right)").get_ydata() == pytest.approx(moment)
+    plt.close(fig)
+
+
 def test_empty_residual_panels_are_dropped(results):
     r, _ = results
     fig = plots.residuals_figure(r)
