@@ -6,6 +6,7 @@ per OCP control, both sides of a joint on one panel in the colours of `limbs`, x
 from __future__ import annotations
 
 import re
+import textwrap
 from pathlib import Path
 
 import matplotlib
@@ -26,6 +27,7 @@ HEADER_ROWS = 2  # rows of the grid the summary panels take
 SIDE_MARK = re.compile(r"_[rl](?=_|$)")
 #: The joints whose loads crutch users' clinical problems come from (the summary's peak line).
 UPPER_BODY_JOINTS = ("crutch_grip", "wrist", "elbow", "shoulder", "back")
+SUMMARY_WIDTH = 95  # characters of a summary line within its panel
 
 
 def _series_groups(names) -> dict[str, list[str]]:
@@ -115,9 +117,8 @@ def _summary_text(result) -> str:
     ]
     upper = {k: v for k, v in result.joint_load_peaks.items() if k.startswith(UPPER_BODY_JOINTS)}
     if upper:
-        lines.append(
-            "peak joint force [BW]: " + ", ".join(f"{k} {v['force_bw']:.2f}" for k, v in upper.items())
-        )
+        peaks = ", ".join(f"{k} {v['force_bw']:.2f}" for k, v in upper.items())
+        lines += textwrap.wrap(f"peak joint force [BW]: {peaks}", SUMMARY_WIDTH, subsequent_indent="    ")
     lines += [f"warning: {w}" for w in m.get("warnings", [])[:3]]
     lines.append("lines: injured side red solid, healthy side blue dashed, pelvis and trunk grey")
     lines.append(

@@ -65,6 +65,10 @@ def test_summary_terms_checks_and_convergence(result, monkeypatch):
     assert f"status: {result.status}" in text
     assert "pass  no_adhesion: 0.5 (limit 1 N)" in text
     assert "FAIL  stance_sliding:foot_l: 0.03 (limit 0.02 m)" in text
+    shoulder = result.joint_load_peaks["shoulder_r"]["force_bw"]
+    assert "peak joint force [BW]: " in text and f"shoulder_r {shoulder:.2f}" in text
+    wrapped = [line for line in text.splitlines() if line.startswith(("peak joint force", "    "))]
+    assert wrapped and all(len(line) <= report.SUMMARY_WIDTH for line in wrapped)
     bars = next(ax for ax in fig.axes if ax.get_title().startswith("objective terms"))
     assert [p.get_width() for p in bars.patches] == pytest.approx(list(result.objective_terms.values()))
     objective = next(ax for ax in fig.axes if ax.get_title() == "objective per iteration (linear)")

@@ -53,6 +53,7 @@ inline JointTree jointTree(const Model& model) {
   return t;
 }
 
+/// Whether `body` is `root` or one of its descendants.
 inline bool inSubtree(const JointTree& t, int body, int root) {
   for (int b = body; b >= 0; b = t.parent_body[b])
     if (b == root) return true;
@@ -88,7 +89,7 @@ void weldedSubtreeLoad(const Model& model, const Data<S>& data, const std::vecto
     force -= f;
   }
   for (int k = 0; k < model.numLinks(); ++k) {
-    if (model.links()[k].parent != link) continue;
+    if (model.links()[k].parent != link || tree.link_joint[k] < 0) continue;
     const int parent = tree.parent_body[tree.child[tree.link_joint[k]]];
     if (parent < 0 || !inSubtree(tree, parent, child)) continue;
     toParent(data, k, data.moment[k], data.force[k], m, f);
