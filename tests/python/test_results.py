@@ -72,6 +72,20 @@ def test_joint_loads_read_by_joint_with_peaks_and_the_root_joint_carrying_the_re
     for a, axis in enumerate("xyz"):
         if f"pelvis_t{axis}" in r.residuals:
             np.testing.assert_allclose(root[:, a], r.residuals[f"pelvis_t{axis}"], rtol=1e-12, atol=1e-9)
+    # The 2D hinges turn about the child's z axis: there the moment is the joint's inverse-dynamics torque
+    # (the actuator's torque is part of the joint's load). The shoulder's child frame is turned by its
+    # fixed adduction, so its z axis is not the hinge's.
+    hinges = {
+        "back": "lumbar_extension",
+        "hip_r": "hip_flexion_r",
+        "knee_l": "knee_angle_l",
+        "ankle_r": "ankle_angle_r",
+        "mtp_l": "mtp_angle_l",
+        "elbow_r": "elbow_flex_r",
+    }
+    for joint, coordinate in hinges.items():
+        moment = r.joint_loads[joint]["in_child"]["moment"][:, 2]
+        np.testing.assert_allclose(moment, r.torques_id[coordinate], rtol=1e-12, atol=1e-9, err_msg=joint)
     peak = r.joint_load_peaks["knee_r"]
     force = np.linalg.norm(r.joint_loads["knee_r"]["in_ground"]["force"], axis=1)
     assert peak["force_bw"] == pytest.approx(force.max() / r.body_weight_n, rel=1e-12)
