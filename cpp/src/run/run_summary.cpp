@@ -123,7 +123,7 @@ void jointLoadsLine(std::ostream& out, const Json& loads) {
     if (!upperBodyJoint(peak.key())) continue;
     if (*separator == ' ') out << "peak joint loads [body weights; body weight x height]:";
     out << separator << peak.key() << " " << num(peak.value(), "force_bw", "%.2f") << "; "
-        << num(peak.value(), "moment_bw_height", "%.3f");
+        << num(peak.value(), "moment_bw_height", "%.3f");  // nan: a model file's run, its height unknown
     separator = ", ";
   }
   if (*separator == ',') out << "\n";
