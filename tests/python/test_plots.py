@@ -155,6 +155,38 @@ def test_torques_in_newton_metres_and_per_kilogram(results):
     plt.close(fig)
 
 
+def test_joint_loads_force_in_body_weights_moment_in_body_weight_heights(results):
+    r, _ = results
+    fig = plots.joint_loads_figure(r)
+    titles = _titles(fig)
+    groups = {base_name(j) for j in r.joint_loads if not j.startswith("ground")}
+    assert len(titles) == 2 * len(groups)  # a force and a moment panel per joint, the root's left out
+    assert titles[:4] == ["crutch grip: force", "crutch grip: moment", "wrist: force", "wrist: moment"]
+    assert {"shoulder: force", "back: moment", "knee: force"} <= set(titles)
+    shoulder = next(ax for ax in fig.axes if ax.get_title() == "shoulder: force")
+    assert shoulder.get_ylabel() == "|F| [BW]"
+    force = np.linalg.norm(r.joint_loads["shoulder_l"]["in_ground"]["force"], axis=1)
+    assert _line(shoulder, "healthy side (left)").get_ydata() == pytest.approx(force / r.body_weight_n)
+    knee = next(ax for ax in fig.axes if ax.get_title() == "knee: moment")
+    assert knee.get_ylabel() == "|M| [BW·height]"
+    moment = np.linalg.norm(r.joint_loads["knee_r"]["in_ground"]["moment"], axis=1)
+    expected = moment / (r.body_weight_n * r.body_height_m)
+    assert _line(knee, "injured side (right)").get_ydata() == pytest.approx(expected)
+    assert any(t.startswith("injured side (right)") for t in _legend(fig))
+    plt.close(fig)
+
+
+def test_joint_load_moments_in_newton_metres_when_the_height_is_unknown(results, monkeypatch):
+    r, _ = results
+    monkeypatch.setitem(r.metadata["joint_loads"], "body_height_m", None)  # a run on a model file
+    fig = plots.joint_loads_figure(r)
+    knee = next(ax for ax in fig.axes if ax.get_title() == "knee: moment")
+    assert knee.get_ylabel() == "|M| [N·m]"
+    moment = np.linalg.norm(r.joint_loads["knee_r"]["in_ground"]["moment"], axis=1)
+    assert _line(knee, "injured side (right)").get_ydata() == pytest.approx(moment)
+    plt.close(fig)
+
+
 def test_empty_residual_panels_are_dropped(results):
     r, _ = results
     fig = plots.residuals_figure(r)
