@@ -27,6 +27,7 @@ from .models import (  # noqa: E402
 )
 from .results import Result, ResultError, load_result  # noqa: E402
 from .solve import solve  # noqa: E402
+from .study_run import sweep  # noqa: E402
 
 __all__ = [
     "__version__",
@@ -47,4 +48,5 @@ __all__ = [
     "reference_model",
     "reference_subjects",
     "solve",
+    "sweep",
 ]

@@ -164,10 +164,25 @@ def _compare(args) -> int:
 
     if args.labels and len(args.labels) != len(args.result_dirs):
         raise UserError(f"--labels: {len(args.labels)} labels for {len(args.result_dirs)} result folders")
+    from .compare_table import comparison_rows, format_comparison, write_comparison
+
     results = [_load(d) for d in args.result_dirs]
-    written = compare(results, args.output, labels=args.labels)
+    labels = args.labels or [r.path.name for r in results]
+    written = compare(results, args.output, labels=labels)
+    rows = comparison_rows(results, labels)
+    print(format_comparison(rows), end="")
+    written.append(write_comparison(rows, Path(args.output) / "compare.csv"))
     print(f"wrote {len(written)} files into {args.output}")
     return EXIT_OK
+
+
+def _sweep(args) -> int:
+    from .study_run import sweep
+
+    table = sweep(
+        Path(args.study), args.output, workers=args.workers, scheduler=args.scheduler, progress=not args.quiet
+    )
+    return EXIT_OK if bool(table["success"].all()) else EXIT_SOLVER_FAILURE
 
 
 def _replay(args) -> int:
@@ -344,7 +359,24 @@ def build_parser() -> argparse.ArgumentParser:
     anim.add_argument("--no-mp4", action="store_true", help="GIF only")
     anim.set_defaults(run=_animate)
 
-    comp = sub.add_parser("compare", help="overlay several results on the same axes")
+    study = sub.add_parser(
+        "sweep", help="solve a study: a base configuration over axes of values (docs/studies.md)"
+    )
+    study.add_argument("study", help="a study file (TOML): base, [axes], mode")
+    study.add_argument("-o", "--output", type=_folder, required=True, help="the study folder")
+    where = study.add_mutually_exclusive_group()
+    where.add_argument(
+        "--workers", type=_positive(int), help="points solved at a time, one process each (default: the cores)"
+    )
+    where.add_argument(
+        "--scheduler",
+        metavar="ADDRESS",
+        help="solve on the workers of this Dask scheduler (tcp://HOST:8786); the output on a shared filesystem",
+    )
+    study.add_argument("-q", "--quiet", action="store_true", help="no progress lines")
+    study.set_defaults(run=_sweep)
+
+    comp = sub.add_parser("compare", help="overlay several results on the same axes and tabulate their differences from the first")
     comp.add_argument("result_dirs", nargs="+", metavar="DIR")
     comp.add_argument(
         "-o",
