@@ -366,17 +366,19 @@ def build_parser() -> argparse.ArgumentParser:
     study.add_argument("-o", "--output", type=_folder, required=True, help="the study folder")
     where = study.add_mutually_exclusive_group()
     where.add_argument(
-        "--workers", type=_positive(int), help="points solved at a time, one process each (default: the cores)"
+        "--workers", type=_positive(int), help="points solved at a time, a process each (default: the cores)"
     )
     where.add_argument(
         "--scheduler",
         metavar="ADDRESS",
-        help="solve on the workers of this Dask scheduler (tcp://HOST:8786); the output on a shared filesystem",
+        help="solve on the workers of this Dask scheduler (tcp://HOST:8786; DIR on a shared filesystem)",
     )
     study.add_argument("-q", "--quiet", action="store_true", help="no progress lines")
     study.set_defaults(run=_sweep)
 
-    comp = sub.add_parser("compare", help="overlay several results on the same axes and tabulate their differences from the first")
+    comp = sub.add_parser(
+        "compare", help="overlay several results on the same axes and tabulate their differences"
+    )
     comp.add_argument("result_dirs", nargs="+", metavar="DIR")
     comp.add_argument(
         "-o",

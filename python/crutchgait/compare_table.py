@@ -4,11 +4,9 @@ and each one's difference from the first. Written as compare.csv and printed as 
 
 from __future__ import annotations
 
-import csv
-import io
 from pathlib import Path
 
-from .atomic_files import write_text_atomically
+from .csv_tables import write_csv
 from .result_metrics import result_metrics, unit_of
 
 
@@ -29,13 +27,7 @@ def comparison_rows(results, labels: list[str]) -> list[dict]:
 
 
 def write_comparison(rows: list[dict], path: Path) -> Path:
-    text = io.StringIO()
-    writer = csv.DictWriter(text, list(rows[0]), lineterminator="\n")
-    writer.writeheader()
-    writer.writerows({k: "" if v is None else (repr(v) if isinstance(v, float) else v) for k, v in r.items()} for r in rows)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    write_text_atomically(path, text.getvalue())
-    return path
+    return write_csv(path, list(rows[0]), rows)
 
 
 def format_comparison(rows: list[dict]) -> str:
@@ -43,8 +35,12 @@ def format_comparison(rows: list[dict]) -> str:
     columns = list(rows[0])
     cells = [columns] + [[_cell(r[c]) for c in columns] for r in rows]
     widths = [max(len(line[i]) for line in cells) for i in range(len(columns))]
-    lines = ["  ".join(cell.ljust(w) if i < 2 else cell.rjust(w) for i, (cell, w) in enumerate(zip(line, widths, strict=True))) for line in cells]
-    return "\n".join(line.rstrip() for line in lines) + "\n"
+    lines = []
+    for line in cells:  # names left-aligned, numbers right-aligned
+        pairs = enumerate(zip(line, widths, strict=True))
+        padded = [cell.ljust(w) if i < 2 else cell.rjust(w) for i, (cell, w) in pairs]
+        lines.append("  ".join(padded).rstrip())
+    return "\n".join(lines) + "\n"
 
 
 def _cell(value) -> str:

@@ -39,9 +39,7 @@ def result_metrics(result: Result) -> dict[str, float]:
 def vertical_impulses_bw_s(result: Result) -> dict[str, float]:
     """Per contact, the time integral of its vertical force over the cycle (trapezoidal rule) [BW s]."""
     weight = result.body_weight_n
-    return {
-        name: _trapezoid(g["force"][:, 1], result.time) / weight for name, g in result.grf.items()
-    }
+    return {name: _trapezoid(g["force"][:, 1], result.time) / weight for name, g in result.grf.items()}
 
 
 def flat_numbers(tree: dict, prefix: str) -> dict[str, float]:

@@ -64,10 +64,10 @@ def load_study(path: str | Path) -> Study:
     if unknown:
         raise UserError(f"{path}: {unknown[0]}: unknown key; valid keys: {', '.join(STUDY_KEYS)}")
     base = _base_config(path, data)
-    axes = _axes(path, data)
     mode = data.get("mode", "product")
     if mode not in MODES:
         raise UserError(f"{path}: mode: value {mode!r}: expected one of {', '.join(map(repr, MODES))}")
+    axes = _axes(path, data, mode)
     chains = data.get("chains")
     if chains is not None and (isinstance(chains, bool) or not isinstance(chains, int) or chains < 1):
         raise UserError(f"{path}: chains: value {chains!r}: expected a positive integer")
@@ -81,12 +81,14 @@ def load_study(path: str | Path) -> Study:
 def _base_config(path: Path, data: dict) -> Config:
     base = data.get("base")
     if not isinstance(base, str) or not base:
-        raise UserError(f"{path}: base: {'missing' if base is None else repr(base)}: expected a configuration file")
+        given = "missing" if base is None else f"value {base!r}"
+        raise UserError(f"{path}: base: {given}: expected a configuration file")
     file = path.parent / base
     if not file.is_file():
         raise UserError(f"{path}: base: value {base!r}: no such configuration file ({file})")
     config = load_config(file)
-    return parse_config(_core.config_with_overrides(config.to_toml(), _absolute_files(config, file.parent), str(file)), str(file))
+    text = _core.config_with_overrides(config.to_toml(), _absolute_files(config, file.parent), str(file))
+    return parse_config(text, str(file))
 
 
 def _absolute_files(config: Config, base_dir: Path) -> list[str]:
@@ -98,19 +100,20 @@ def _absolute_files(config: Config, base_dir: Path) -> list[str]:
     return out
 
 
-def _axes(path: Path, data: dict) -> dict[str, list]:
+def _axes(path: Path, data: dict, mode: str) -> dict[str, list]:
     axes = data.get("axes")
     if not isinstance(axes, dict) or not axes:
         raise UserError(f"{path}: axes: expected a table of at least one 'key = [values]'")
     for key, values in axes.items():
         where = f'{path}: axes."{key}"'
         if isinstance(values, dict):
-            raise UserError(f"{where}: a table: write the key in quotes, axes.\"{key}.<key>\"")
+            raise UserError(f'{where}: a table: write the key in quotes, axes."{key}.<key>"')
         if not isinstance(values, list) or not values:
             raise UserError(f"{where}: value {values!r}: expected a non-empty list of values")
         if any(isinstance(v, dict | list) for v in values):
             raise UserError(f"{where}: value {values!r}: expected numbers, strings or booleans")
-        if len({_value(v) for v in values}) != len(values):
+        repeated = len({_value(v) for v in values}) != len(values)
+        if mode == "product" and repeated:  # with zip, repeated values are fine: a point twice is not
             raise UserError(f"{where}: value {values!r}: a value appears twice")
     return {key: list(values) for key, values in axes.items()}
 
@@ -121,7 +124,9 @@ def _points(path: Path, axes: dict[str, list], mode: str) -> list[Point]:
         lengths = {len(v) for v in axes.values()}
         if len(lengths) > 1:
             sizes = ", ".join(f'"{k}": {len(v)}' for k, v in axes.items())
-            raise UserError(f"{path}: axes: mode = \"zip\" pairs the axes' values: expected lists of one length ({sizes})")
+            raise UserError(
+                f'{path}: axes: mode = "zip" pairs the axes\' values: expected lists of one length ({sizes})'
+            )
         combos = list(zip(*axes.values(), strict=True))
     else:
         combos = list(itertools.product(*axes.values()))
@@ -132,14 +137,14 @@ def _points(path: Path, axes: dict[str, list], mode: str) -> list[Point]:
         values = dict(zip(keys, combo, strict=True))
         name = "__".join(f"{labels[k]}_{_safe(v)}" for k, v in values.items())
         if name in seen:
-            raise UserError(f"{path}: axes: the points {seen[name]} and {values} have one folder name '{name}'")
+            raise UserError(f"{path}: axes: the points {seen[name]} and {values} share the name '{name}'")
         seen[name] = values
         points.append(Point(name, values))
     return points
 
 
 def _axis_labels(keys: list[str]) -> dict[str, str]:
-    """An axis's name in folder names: its last key ('knee_extension_r'), the whole key where two share one."""
+    """An axis's name in folder names: its last key ('knee_extension_r'), the whole key if two share it."""
     last = {k: k.rsplit(".", 1)[-1] for k in keys}
     counts = {name: list(last.values()).count(name) for name in last.values()}
     return {k: (last[k] if counts[last[k]] == 1 else k.replace(".", "-")) for k in keys}

@@ -60,7 +60,7 @@ def _serpentine(points: list[Point], axes: dict[str, list]) -> list[Point]:
 
 
 def _normalized(points: list[Point]) -> dict[str, dict[str, float]]:
-    """Each point's axis values in [0, 1]: numbers scaled by their axis's range, other values by their index."""
+    """Each point's axis values in [0, 1]: numbers scaled to their axis's range, other values by index."""
     keys = list(points[0].values) if points else []
     out: dict[str, dict[str, float]] = {p.name: {} for p in points}
     for k in keys:
@@ -71,7 +71,8 @@ def _normalized(points: list[Point]) -> dict[str, dict[str, float]]:
             scale = {repr(v): 0.0 if high == low else (v - low) / (high - low) for v in values}
         else:
             distinct = list(dict.fromkeys(repr(v) for v in values))
-            scale = {v: (i / (len(distinct) - 1) if len(distinct) > 1 else 0.0) for i, v in enumerate(distinct)}
+            steps = max(1, len(distinct) - 1)
+            scale = {v: i / steps for i, v in enumerate(distinct)}
         for p in points:
             out[p.name][k] = scale[repr(p.values[k])]
     return out

@@ -34,7 +34,8 @@ def plot_study(rows: list[dict], study: Study, study_dir: Path) -> list[Path]:
         return []
     written = []
     for key in study.axes:
-        written += save(outcomes_figure(solved, study, key), out, f"outcomes_vs_{key.replace('.', '-')}", ["png"])
+        stem = f"outcomes_vs_{key.replace('.', '-')}"
+        written += save(outcomes_figure(solved, study, key), out, stem, ["png"])
     written += save(grf_overlay_figure(solved, study_dir), out, "grf_overlay", ["png"])
     return written
 

@@ -106,8 +106,10 @@ def _write_point_configs(study: Study, out: Path, points: list[Point], workers: 
     texts = {p.name: _point_toml(study, out, p) for p in points}
     base_dir = str(Path(study.base.source).parent)
     context = multiprocessing.get_context("fork")
-    with concurrent.futures.ProcessPoolExecutor(max(1, min(workers, len(points))), mp_context=context) as pool:
-        checks = {name: pool.submit(_check_point, text, str(study.source), base_dir) for name, text in texts.items()}
+    processes = max(1, min(workers, len(points)))
+    with concurrent.futures.ProcessPoolExecutor(processes, mp_context=context) as pool:
+        source = str(study.source)
+        checks = {n: pool.submit(_check_point, text, source, base_dir) for n, text in texts.items()}
         warnings = set()
         for name, check in checks.items():
             try:
@@ -221,7 +223,7 @@ class _DaskExecutor:
         try:
             self._client = distributed.Client(address, timeout=30)
         except (OSError, TimeoutError) as e:
-            raise UserError(f"--scheduler: value '{address}': cannot connect to a Dask scheduler ({e})") from None
+            raise UserError(f"--scheduler: value '{address}': no Dask scheduler answers ({e})") from None
         workers = self._client.scheduler_info(n_workers=-1)["workers"].values()
         self.slots = max(1, sum(w.get("nthreads", 1) for w in workers))
 
@@ -255,8 +257,8 @@ class _StudyLock:
         except FileExistsError:
             if self._holder_alive():
                 raise UserError(
-                    f"output: value '{self.file.parent}': another study run ({self.file.read_text().strip()}) "
-                    "is writing this folder"
+                    f"output: value '{self.file.parent}': another study run "
+                    f"({self.file.read_text().strip()}) is writing this folder"
                 ) from None
             descriptor = os.open(self.file, os.O_CREAT | os.O_TRUNC | os.O_WRONLY)
         os.write(descriptor, self.owner.encode())

@@ -4,12 +4,11 @@ memory and the result's metrics (`result_metrics`). Written as STUDY/study.csv a
 
 from __future__ import annotations
 
-import csv
-import io
 import json
 from pathlib import Path
 
 from .atomic_files import write_text_atomically
+from .csv_tables import write_csv
 from .result_metrics import result_metrics
 from .results import load_result
 from .study import Study
@@ -61,11 +60,7 @@ def columns_of(rows: list[dict]) -> list[str]:
 
 def write_study_table(rows: list[dict], study: Study, study_dir: Path) -> None:
     columns = columns_of(rows)
-    text = io.StringIO()
-    writer = csv.DictWriter(text, columns, lineterminator="\n")
-    writer.writeheader()
-    writer.writerows({k: _csv(row.get(k)) for k in columns} for row in rows)
-    write_text_atomically(study_dir / "study.csv", text.getvalue())
+    write_csv(study_dir / "study.csv", columns, rows)
     document = {
         "study": str(study.source),
         "axes": study.axes,
@@ -74,12 +69,3 @@ def write_study_table(rows: list[dict], study: Study, study_dir: Path) -> None:
         "rows": rows,
     }
     write_text_atomically(study_dir / "study.json", json.dumps(document, indent=2) + "\n")
-
-
-def _csv(value):
-    """Numbers in the shortest form that reads back to the same double; None as an empty cell."""
-    if value is None:
-        return ""
-    if isinstance(value, float):
-        return repr(value)
-    return value
