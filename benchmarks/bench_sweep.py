@@ -62,6 +62,9 @@ def main() -> int:
         print(f"successes {int(table['success'].sum())} of {points}")
         print(f"mean iterations per point with continuation: {table['iterations'].mean():.1f}")
         print(f"peak memory of a point's process: {table['peak_memory_mb'].max():.0f} MB")
+        cpu = table["cpu_time_s"].sum()
+        per_worker = cpu / 60 / args.workers
+        print(f"CPU time of the points' processes: {cpu / 60:.1f} min ({per_worker:.1f} min per worker)")
         every = max(1, points // args.cold_sample) if args.cold_sample else 1
         sample = table.iloc[::every]
         cold, cold_wall = timed_sweep(

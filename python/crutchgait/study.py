@@ -83,7 +83,7 @@ def _base_config(path: Path, data: dict) -> Config:
     if not isinstance(base, str) or not base:
         given = "missing" if base is None else f"value {base!r}"
         raise UserError(f"{path}: base: {given}: expected a configuration file")
-    file = path.parent / base
+    file = (path.parent / base).resolve()
     if not file.is_file():
         raise UserError(f"{path}: base: value {base!r}: no such configuration file ({file})")
     config = load_config(file)

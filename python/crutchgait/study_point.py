@@ -6,7 +6,8 @@ The solve writes into a hidden folder of its own under STUDY/.partial; only a co
 renamed to STUDY/points/NAME (a rename within a filesystem is atomic), with `study_point.json` (how it was
 started) written before. So a point folder is finished or absent: a killed process, a lost machine or Ctrl-C
 leave at most a hidden partial folder, removed by the next run. A warm start that is no success is retried
-cold; the warm attempt's complete folder is kept in STUDY/warm_failed/NAME."""
+cold (also one that ended without a folder, unless a signal killed it); the warm attempt's complete folder
+is kept in STUDY/warm_failed/NAME."""
 
 from __future__ import annotations
 
@@ -49,17 +50,18 @@ def solve_point(study_dir: str, name: str, warm_from: str | None) -> dict:
     record: dict = {"point": name, "start": "cold", "warm_start_from": ""}
     if warm_from is not None:
         warm = _attempt(study, name, _warm_config(study, name, warm_from))
-        if warm["outcome"] != "finished":
+        if warm["outcome"] == "interrupted" or warm.get("killed"):
             return warm
         record.update(start="warm", warm_start_from=warm_from)
-        if warm["success"]:
+        if warm["outcome"] == "finished" and warm["success"]:
             return _finish(study, name, warm, record)
         record.update(
             start="cold after a failed warm start",
-            warm_attempt_status=warm["status"],
-            warm_attempt_iterations=warm["iterations"],
+            warm_attempt_status=warm["detail"],
+            warm_attempt_iterations=warm.get("iterations"),
         )
-        _keep_failed_warm_start(study, name, warm["folder"])
+        if warm["outcome"] == "finished":
+            _keep_failed_warm_start(study, name, warm["folder"])
     cold = _attempt(study, name, config_file(study, name))
     return cold if cold["outcome"] != "finished" else _finish(study, name, cold, record)
 
@@ -89,17 +91,22 @@ def _attempt(study: Path, name: str, config: Path) -> dict:
     start = time.perf_counter()
     with open(log, "w") as stream:
         process = subprocess.Popen(
-            command, stdout=stream, stderr=subprocess.STDOUT, cwd=study, preexec_fn=_die_with_parent
+            command, stdout=stream, stderr=subprocess.STDOUT, cwd=study, preexec_fn=_death_signal()
         )
         _, exit_status, usage = os.wait4(process.pid, 0)
         process.returncode = os.waitstatus_to_exitcode(exit_status)
-    out = {"name": name, "wall_time_s": time.perf_counter() - start, "peak_memory_mb": usage.ru_maxrss / 1024}
+    out = {
+        "name": name,
+        "wall_time_s": time.perf_counter() - start,
+        "cpu_time_s": usage.ru_utime + usage.ru_stime,
+        "peak_memory_mb": usage.ru_maxrss / 1024,  # kB on Linux
+    }
     result_file = partial / "result.json"
     if not result_file.is_file():
         shutil.rmtree(partial, ignore_errors=True)
         code = process.returncode
         why = f"killed by {signal.Signals(-code).name}" if code < 0 else f"exit code {code}"
-        return {**out, "outcome": "crashed", "detail": f"no result ({why}; log {log})"}
+        return {**out, "outcome": "crashed", "killed": code < 0, "detail": f"no result ({why}; log {log})"}
     result = json.loads(result_file.read_text())
     if result["status"] == "interrupted":
         shutil.rmtree(partial, ignore_errors=True)
@@ -115,13 +122,16 @@ def _attempt(study: Path, name: str, config: Path) -> dict:
     }
 
 
-def _die_with_parent():
-    """In the child: SIGKILL when the thread that started it ends (a killed worker takes its solve along,
-    so no orphan writes on after a retry began elsewhere). Linux only; elsewhere a no-op."""
+def _death_signal():
+    """What the child runs before its program: ask for SIGKILL when the thread that started it ends (a
+    killed worker takes its solve along, so no orphan writes on after a retry began elsewhere); Linux only,
+    None elsewhere. The function is looked up here, in the parent: the child only calls it (no loading
+    between fork and exec, where another thread may hold the loader's lock)."""
     try:
-        ctypes.CDLL(None, use_errno=True).prctl(_PR_SET_PDEATHSIG, signal.SIGKILL)
+        prctl = ctypes.CDLL(None, use_errno=True).prctl
     except (OSError, AttributeError):
-        pass
+        return None
+    return lambda: prctl(_PR_SET_PDEATHSIG, signal.SIGKILL)
 
 
 def _keep_failed_warm_start(study: Path, name: str, folder: Path) -> None:
@@ -134,7 +144,7 @@ def _keep_failed_warm_start(study: Path, name: str, folder: Path) -> None:
 def _finish(study: Path, name: str, attempt: dict, record: dict) -> dict:
     """Record how the point started, then move its folder into place (atomic: all of it or nothing)."""
     folder: Path = attempt["folder"]
-    record.update(wall_time_s=attempt["wall_time_s"], peak_memory_mb=attempt["peak_memory_mb"])
+    record.update({k: attempt[k] for k in ("wall_time_s", "cpu_time_s", "peak_memory_mb")})
     write_text_atomically(folder / POINT_RECORD, json.dumps(record, indent=2) + "\n")
     final = point_folder(study, name)
     final.parent.mkdir(parents=True, exist_ok=True)

@@ -15,7 +15,7 @@ from .study import Study
 from .study_point import POINT_RECORD, point_folder
 
 #: Columns that measure the machine, not the result: they differ between two runs of one study.
-TIMING_COLUMNS = ("solve_time_s", "wall_time_s", "peak_memory_mb")
+TIMING_COLUMNS = ("solve_time_s", "wall_time_s", "cpu_time_s", "peak_memory_mb")
 
 
 def study_rows(study: Study, study_dir: Path, unfinished: dict[str, str] | None = None) -> list[dict]:
@@ -48,6 +48,7 @@ def _solved(folder: Path) -> dict:
         "stages": len(meta.get("stages", [])),
         "solve_time_s": meta.get("solve_time_s"),
         "wall_time_s": record["wall_time_s"],
+        "cpu_time_s": record["cpu_time_s"],
         "peak_memory_mb": record["peak_memory_mb"],
         **result_metrics(result),
     }

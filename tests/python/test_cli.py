@@ -76,6 +76,10 @@ def test_plot_animate_compare(result_dir, tmp_path):
     p = run("compare", result_dir, result_dir, "-o", tmp_path / "cmp", "--labels", "a", "b")
     assert p.returncode == 0, p.stderr
     assert (tmp_path / "cmp" / "compare_grf.pdf").is_file()
+    table = (tmp_path / "cmp" / "compare.csv").read_text().splitlines()
+    assert table[0] == "metric,unit,a,b,b - a"
+    assert all(line.endswith(",0.0") for line in table[1:] if line.startswith("peaks."))  # the same result
+    assert "peaks.foot_r.vertical_bw" in p.stdout and "b - a" in p.stdout
 
 
 def test_missing_result_folder_is_a_user_error(tmp_path):

@@ -60,6 +60,12 @@ def test_every_point_is_checked_before_any_solve(tmp_path):
     assert not (tmp_path / "out" / "points").exists()
 
 
+def test_the_shipped_study_loads():
+    study = load_study(ROOT / "examples" / "studies" / "knee_weakness_speed.toml")
+    assert len(study.points) == 9
+    assert study.base.source == str(BASE)
+
+
 def test_points_are_the_product_or_the_zip_of_the_axes(tmp_path):
     axes = '[axes]\n"gait.speed" = [0.5, 0.6]\n"actuation.weakness.knee_extension_r" = [1.0, 0.7]\n'
     product = load_study(study_file(tmp_path, axes))

@@ -88,6 +88,22 @@ def test_a_local_study_solves_every_point_in_continuation_order(local):
     assert not (out / ".partial").exists()
 
 
+def test_compare_tabulates_the_differences_from_the_first_result(local, tmp_path):
+    out, table = local
+    rows = table.set_index("point")
+    strong, weak = POINTS[0], POINTS[1]
+    command = [sys.executable, "-m", "crutchgait", "compare", out / "points" / strong, out / "points" / weak]
+    command += ["-o", tmp_path, "--labels", "strong", "weak"]
+    p = subprocess.run(command, capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    assert "weak - strong" in p.stdout.splitlines()[0]
+    compared = pandas.read_csv(tmp_path / "compare.csv").set_index("metric")
+    for metric in ("peaks.foot_l.vertical_bw", "impulse.crutch_r.vertical_bw_s", "objective_terms.effort"):
+        assert compared.loc[metric, "strong"] == rows.loc[strong, metric]
+        assert compared.loc[metric, "weak - strong"] == rows.loc[weak, metric] - rows.loc[strong, metric]
+    assert compared.loc["peaks.foot_l.vertical_bw", "unit"] == "BW"
+
+
 def test_a_rerun_skips_the_finished_points(local, study_file):
     out, table = local
     before = {p: (out / "points" / p / "result.json").stat().st_mtime_ns for p in POINTS}
@@ -147,23 +163,41 @@ def test_a_dask_cluster_gives_the_local_table(local, study_file, dask_cluster):
     table = crutchgait.sweep(study_file, out, scheduler=dask_cluster, progress=False, plots=False)
     pandas.testing.assert_frame_equal(comparable(table), comparable(local[1]))
 
+    # A worker killed while it solves a point: its solve dies with it, Dask runs the task again.
+    out = study_file.parent / "dask_killed_worker"
+    without_a_seed(local[0], out)
+    study = sweep_process(study_file, out, "--scheduler", dask_cluster)
+    solve_process_of(study, out, POINTS[0]).parent().kill()
+    _, stderr = study.communicate(timeout=300)
+    assert study.returncode == 0, stderr
+    pandas.testing.assert_frame_equal(comparable(read_table(out)), comparable(read_table(local[0])))
 
-def sweep_process(study_file: Path, out: Path) -> subprocess.Popen:
-    command = [sys.executable, "-m", "crutchgait", "sweep", study_file, "-o", out, "--workers", "2"]
+
+def sweep_process(study_file: Path, out: Path, *where: str) -> subprocess.Popen:
+    command = [sys.executable, "-m", "crutchgait", "sweep", study_file, "-o", out]
+    command += where or ["--workers", "2"]
     return subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 
 
 def solve_process_of(study: subprocess.Popen, out: Path, point: str) -> psutil.Process:
-    """The point's `crutchgait solve` process, once its solver has iterated for a while."""
+    """The point's `crutchgait solve` process (started by the study or by a Dask worker), once its solver
+    has iterated for a while."""
     log = out / "logs" / f"{point}.log"
+    config = str(out / "configs" / f"{point}.toml")
     deadline = time.monotonic() + 300
     while time.monotonic() < deadline:
         if log.is_file() and "\n  10 " in log.read_text():
-            for child in psutil.Process(study.pid).children(recursive=True):
-                if f"{point}.toml" in " ".join(child.cmdline()):
-                    return child
+            for process in psutil.process_iter(["cmdline"]):
+                if config in (process.info["cmdline"] or []):
+                    return process
         time.sleep(0.1)
     raise AssertionError(f"{point} never iterated: {study.communicate(timeout=60)}")
+
+
+def without_a_seed(local: Path, out: Path) -> None:
+    """`out`: the local study with the first chain's cold seed to solve again."""
+    shutil.copytree(local, out)
+    shutil.rmtree(out / "points" / POINTS[0])
 
 
 def assert_no_half_written_folder(out: Path, missing: str) -> None:
@@ -179,8 +213,7 @@ def test_a_killed_point_or_ctrl_c_loses_no_finished_point(local, study_file):
     Ctrl-C mid-solve; each time the other points stay and the point has no folder; the third run completes
     the study to the first run's table."""
     out = study_file.parent / "interrupted"
-    shutil.copytree(local[0], out)
-    shutil.rmtree(out / "points" / POINTS[0])
+    without_a_seed(local[0], out)
 
     study = sweep_process(study_file, out)
     solve_process_of(study, out, POINTS[0]).kill()
