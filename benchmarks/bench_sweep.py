@@ -4,6 +4,7 @@ settings (examples/three_point_2d_mtg.toml), 5 right knee-extensor strengths x 1
 with continuation (each point warm-started from its nearest solved neighbour) and the peak memory of a
 point's process; then solves a sample of the points cold (each from the built-in guess, as a study whose
 every point is its own chain) and prints their mean iterations beside the same points' with continuation.
+A re-run with --keep DIR skips the finished points of DIR (its wall time is then not the study's).
 
 Run:   python benchmarks/bench_sweep.py [--workers 2] [--cold-sample 10] [--keep DIR]
        (--cold-sample 0: every point cold as well; twice the time)
@@ -65,14 +66,14 @@ def main() -> int:
         cpu = table["cpu_time_s"].sum()
         per_worker = cpu / 60 / args.workers
         print(f"CPU time of the points' processes: {cpu / 60:.1f} min ({per_worker:.1f} min per worker)")
-        every = max(1, points // args.cold_sample) if args.cold_sample else 1
-        sample = table.iloc[::every]
+        count = min(args.cold_sample or points, points)
+        sample = table.sample(count, random_state=0).sort_index()  # spread over both axes, the same each run
         cold, cold_wall = timed_sweep(
             study_text(sample["gait.speed"], sample[KNEE], True, len(sample)),
             out / "cold",
             args.workers,
         )
-        which = "every point" if every == 1 else f"a sample of {len(sample)} points (every {every}th)"
+        which = "every point" if count == points else f"a sample of {count} points (random, seed 0)"
         print(f"cold starts, {which}: {cold_wall / 60:.1f} min, successes {int(cold['success'].sum())}")
         print(
             f"mean iterations per point, same points: cold {cold['iterations'].mean():.1f}, "

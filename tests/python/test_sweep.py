@@ -18,6 +18,7 @@ import crutchgait
 import pandas
 import psutil
 import pytest
+from crutchgait.compare_table import comparison_rows, format_comparison, write_comparison
 from crutchgait.study_table import TIMING_COLUMNS
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -92,11 +93,10 @@ def test_compare_tabulates_the_differences_from_the_first_result(local, tmp_path
     out, table = local
     rows = table.set_index("point")
     strong, weak = POINTS[0], POINTS[1]
-    command = [sys.executable, "-m", "crutchgait", "compare", out / "points" / strong, out / "points" / weak]
-    command += ["-o", tmp_path, "--labels", "strong", "weak"]
-    p = subprocess.run(command, capture_output=True, text=True)
-    assert p.returncode == 0, p.stderr
-    assert "weak - strong" in p.stdout.splitlines()[0]
+    results = [crutchgait.load_result(out / "points" / name) for name in (strong, weak)]
+    compared = comparison_rows(results, ["strong", "weak"])
+    assert "weak - strong" in format_comparison(compared).splitlines()[0]
+    write_comparison(compared, tmp_path / "compare.csv")  # what crutchgait compare writes (test_cli)
     compared = pandas.read_csv(tmp_path / "compare.csv").set_index("metric")
     for metric in ("peaks.foot_l.vertical_bw", "impulse.crutch_r.vertical_bw_s", "objective_terms.effort"):
         assert compared.loc[metric, "strong"] == rows.loc[strong, metric]
