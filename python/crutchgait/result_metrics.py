@@ -1,6 +1,7 @@
-"""A result's outcome numbers as one flat mapping (a study's row, a comparison's column): peak and impulse
-of the vertical force per contact in body weights, the weight-bearing metrics and the peak joint loads (read
-generically from result.json when the result has them), the objective and its terms."""
+"""A result's outcome numbers as one flat mapping (a study's row, a comparison's column): peak vertical
+force per contact in body weights, the weight-bearing metrics and the peak joint loads (read generically
+from result.json when the result has them), the objective and its terms. A result written before
+result.json had `weight_bearing` gets its vertical impulses computed from grf.mot, under the same names."""
 
 from __future__ import annotations
 
@@ -11,7 +12,6 @@ from .results import Result
 #: Units of the metrics by the start or end of their name, for tables and axis labels.
 UNITS = {
     "peaks.": "BW",
-    "impulse.": "BW s",
     "_bw": "BW",
     "_bw_s": "BW s",
     "_percent": "%",
@@ -20,16 +20,16 @@ UNITS = {
 
 
 def result_metrics(result: Result) -> dict[str, float]:
-    """Name -> value: `peaks.<contact>.vertical_bw`, `impulse.<contact>.vertical_bw_s`,
-    `weight_bearing.<contact>.<metric>`, `joint_loads.<joint>.<metric>`, `objective`,
-    `objective_terms.<term>`."""
+    """Name -> value: `peaks.<contact>.vertical_bw`, `weight_bearing.<contact>.<metric>` (at least
+    `impulse_bw_s`), `joint_loads.<joint>.<metric>`, `objective`, `objective_terms.<term>`."""
     meta = result.metadata
     out: dict[str, float] = {}
     for contact, peak in meta.get("peaks", {}).items():
         out[f"peaks.{contact}.vertical_bw"] = peak["vertical_bw"]
-    for contact, impulse in vertical_impulses_bw_s(result).items():
-        out[f"impulse.{contact}.vertical_bw_s"] = impulse
-    out.update(flat_numbers(meta.get("weight_bearing", {}), "weight_bearing"))
+    bearing = meta.get("weight_bearing") or {
+        contact: {"impulse_bw_s": impulse} for contact, impulse in vertical_impulses_bw_s(result).items()
+    }
+    out.update(flat_numbers(bearing, "weight_bearing"))
     out.update(flat_numbers(meta.get("joint_loads", {}).get("peaks", {}), "joint_loads"))
     out["objective"] = meta.get("objective")
     out.update(flat_numbers(meta.get("objective_terms", {}), "objective_terms"))

@@ -24,7 +24,7 @@ from .study_point import point_folder  # noqa: E402
 #: Row columns plotted as outcomes besides the result metrics, with their units.
 RUN_OUTCOMES = {"iterations": "", "solve_time_s": "s"}
 #: Result metrics plotted as outcomes (objective terms are left to the table): by their name's start.
-METRIC_PREFIXES = ("objective", "peaks.", "impulse.", "weight_bearing.", "joint_loads.")
+METRIC_PREFIXES = ("objective", "peaks.", "weight_bearing.", "joint_loads.")
 
 
 def plot_study(rows: list[dict], study: Study, study_dir: Path) -> list[Path]:

@@ -19,6 +19,7 @@ import pandas
 import psutil
 import pytest
 from crutchgait.compare_table import comparison_rows, format_comparison, write_comparison
+from crutchgait.result_metrics import result_metrics
 from crutchgait.study_table import TIMING_COLUMNS
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -70,7 +71,9 @@ def test_a_local_study_solves_every_point_in_continuation_order(local):
     assert iterations[[POINTS[1], POINTS[3]]].max() < iterations[[POINTS[0], POINTS[2]]].min()
     for contact in ("foot_r", "foot_l", "crutch_r", "crutch_l"):
         assert (rows[f"peaks.{contact}.vertical_bw"] > 0.1).all()
-        assert (rows[f"impulse.{contact}.vertical_bw_s"] > 0.05).all()
+        assert (rows[f"weight_bearing.{contact}.impulse_bw_s"] > 0.05).all()
+        peaks = rows[f"weight_bearing.{contact}.peak_bw"] - rows[f"peaks.{contact}.vertical_bw"]
+        assert (peaks.abs() < 1e-9).all()
     assert "objective_terms.effort" in rows
     for name in POINTS:
         folder = out / "points" / name
@@ -98,10 +101,24 @@ def test_compare_tabulates_the_differences_from_the_first_result(local, tmp_path
     assert "weak - strong" in format_comparison(compared).splitlines()[0]
     write_comparison(compared, tmp_path / "compare.csv")  # what crutchgait compare writes (test_cli)
     compared = pandas.read_csv(tmp_path / "compare.csv").set_index("metric")
-    for metric in ("peaks.foot_l.vertical_bw", "impulse.crutch_r.vertical_bw_s", "objective_terms.effort"):
+    for metric in (
+        "peaks.foot_l.vertical_bw",
+        "weight_bearing.crutch_r.impulse_bw_s",
+        "objective_terms.effort",
+    ):
         assert compared.loc[metric, "strong"] == rows.loc[strong, metric]
         assert compared.loc[metric, "weak - strong"] == rows.loc[weak, metric] - rows.loc[strong, metric]
     assert compared.loc["peaks.foot_l.vertical_bw", "unit"] == "BW"
+
+
+def test_a_result_without_weight_bearing_gets_its_impulses_from_the_grf(local):
+    result = crutchgait.load_result(local[0] / "points" / POINTS[0])
+    expected = result.metadata.pop("weight_bearing")  # as a folder written before it existed
+    metrics = result_metrics(result)
+    for contact, bearing in expected.items():
+        impulse = metrics.pop(f"weight_bearing.{contact}.impulse_bw_s")
+        assert impulse == pytest.approx(bearing["impulse_bw_s"], rel=1e-12, abs=1e-15)
+    assert not [name for name in metrics if name.startswith("weight_bearing.")]
 
 
 def test_a_rerun_skips_the_finished_points(local, study_file):
