@@ -8,6 +8,7 @@
 #include <string>
 
 #include "crutchgait/io/paths.hpp"
+#include "crutchgait/testing/scratch_path.hpp"
 #include "crutchgait/user_error.hpp"
 
 namespace fs = std::filesystem;
@@ -20,7 +21,8 @@ namespace {
 /// A fresh temporary directory, removed at the end of the test.
 struct TempDir {
   fs::path path;
-  explicit TempDir(const std::string& name) : path(fs::temp_directory_path() / ("crutchgait_paths_" + name)) {
+  explicit TempDir(const std::string& name)
+      : path(crutchgait::testing::scratchPath("crutchgait_paths_" + name)) {
     fs::remove_all(path);
     fs::create_directories(path);
   }
@@ -84,7 +86,7 @@ TEST_CASE("an installed program finds the package's models next to it, before th
   CHECK(findModelsDirectory({"", system_exe, compiled}) == dist.string());
 }
 
-TEST_CASE("candidates: every lib*/python3*/{site,dist}-packages under the program's prefix, sorted") {
+TEST_CASE("candidates: the C++ package's share/, then every lib*/python3*/{site,dist}-packages, sorted") {
   TempDir tmp("candidates");
   const std::string exe = fakeVenv(tmp.path, false);
   fs::create_directories(tmp.path / "lib" / "python3.9");
@@ -92,7 +94,8 @@ TEST_CASE("candidates: every lib*/python3*/{site,dist}-packages under the progra
   const auto candidates = installedModelsCandidates(exe);
   const fs::path lib = tmp.path / "lib";
   CHECK(candidates ==
-        std::vector<std::string>{(lib / "python3.11" / "dist-packages" / "crutchgait" / "models").string(),
+        std::vector<std::string>{(tmp.path / "share" / "crutchgait" / "models").string(),
+                                 (lib / "python3.11" / "dist-packages" / "crutchgait" / "models").string(),
                                  (lib / "python3.11" / "site-packages" / "crutchgait" / "models").string(),
                                  (lib / "python3.9" / "dist-packages" / "crutchgait" / "models").string(),
                                  (lib / "python3.9" / "site-packages" / "crutchgait" / "models").string()});
