@@ -1,5 +1,5 @@
 """The one-page report: a single PDF page with the summary, objective terms, physics checks, convergence
-and a panel for every vertical GRF, joint torque, state and control of the result."""
+and a panel for every vertical GRF, joint torque, joint force, state and control of the result."""
 
 import re
 
@@ -41,6 +41,9 @@ def test_a_panel_per_state_and_control(result):
     hip = fig.axes[titles.index("hip flexion [rad]")]
     assert len(hip.lines) == 2
     assert {"vertical GRF, foot [BW]", "vertical GRF, crutch [BW]", "vertical GRF, all [BW]"} <= set(titles)
+    shoulder = fig.axes[titles.index("shoulder joint force [BW]")]  # a joint's load, both sides
+    assert len(shoulder.lines) == 2
+    assert "crutch grip joint force [BW]" in titles and "ground pelvis joint force [BW]" not in titles
     plt.close(fig)
 
 
@@ -62,6 +65,10 @@ def test_summary_terms_checks_and_convergence(result, monkeypatch):
     assert f"status: {result.status}" in text
     assert "pass  no_adhesion: 0.5 (limit 1 N)" in text
     assert "FAIL  stance_sliding:foot_l: 0.03 (limit 0.02 m)" in text
+    shoulder = result.joint_load_peaks["shoulder_r"]["force_bw"]
+    assert "peak joint force [BW]: " in text and f"shoulder_r {shoulder:.2f}" in text
+    wrapped = [line for line in text.splitlines() if line.startswith(("peak joint force", "    "))]
+    assert wrapped and all(len(line) <= report.SUMMARY_WIDTH for line in wrapped)
     bars = next(ax for ax in fig.axes if ax.get_title().startswith("objective terms"))
     assert [p.get_width() for p in bars.patches] == pytest.approx(list(result.objective_terms.values()))
     objective = next(ax for ax in fig.axes if ax.get_title() == "objective per iteration (linear)")

@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <variant>
 
+#include "crutchgait/gait/joint_loads.hpp"
 #include "crutchgait/gait/physics_checks.hpp"
 #include "crutchgait/gait/problem.hpp"
 #include "crutchgait/gait/weight_bearing.hpp"
@@ -169,6 +170,12 @@ Table torquesTable(const GaitResult& r, const multibody::Model& model) {
   addAll(r.joint_torques_passive, "joint_torques_passive", "_passive");
   addAll(r.residuals, "residuals", "_residual");
   return t.build();
+}
+
+/// Units of a joint_loads.sto column by its component suffix (_fx.._fz, _mx.._mz, _px.._pz).
+std::string jointLoadUnit(const std::string& name) {
+  const char kind = name.size() >= 2 ? name[name.size() - 2] : ' ';
+  return kind == 'f' ? "N" : kind == 'm' ? "N m" : "m";
 }
 
 /// The OCP's own variables (states at the state nodes, or controls at the collocation points) of all
@@ -446,6 +453,32 @@ Json contactSummaries(const GaitResult& r, Json& peaks, Json& mean_grf) {
   return contacts;
 }
 
+/// Per joint its peak resultant force [BW] and moment [BW x height] and where in the cycle they occur.
+Json jointLoadsJson(const GaitResult& r) {
+  Json peaks = Json::object();
+  for (const gait::JointLoadPeak& p : gait::jointLoadPeaks(r))
+    peaks[p.joint] = {{"force_n", number(p.force_n)},
+                      {"force_bw", number(p.force_bw)},
+                      {"force_gait_cycle_percent", number(p.force_percent)},
+                      {"moment_nm", number(p.moment_nm)},
+                      {"moment_bw_height", number(p.moment_bw_height)},
+                      {"moment_gait_cycle_percent", number(p.moment_percent)}};
+  return {{"file", "joint_loads.sto"},
+          {"convention",
+           "the load each joint applies to its child body at the joint centre: constraint force and "
+           "moment plus the joint's actuator and passive torques (as OpenSim's JointReaction with the "
+           "torques as CoordinateActuators); peaks of the resultant force and moment magnitudes"},
+          {"body_weight_n", number(r.body_weight_n)},
+          {"body_height_m", r.body_height_m > 0.0 ? number(r.body_height_m) : Json(nullptr)},
+          {"units",
+           {{"force_n", "N"},
+            {"force_bw", "body weights (body mass x g, crutches excluded)"},
+            {"moment_nm", "N m"},
+            {"moment_bw_height", "body weight x body height"},
+            {"gait_cycle_percent", "% of the cycle"}}},
+          {"peaks", peaks}};
+}
+
 /// Per contact its weight bearing (gait/weight_bearing.hpp), in body weights.
 Json weightBearingJson(const GaitResult& r) {
   Json out = Json::object();
@@ -498,12 +531,9 @@ Json stagesJson(const GaitResult& r) {
 }
 
 /// The mesh error estimate: the largest relative error, where it is, and every interval.
-Json meshErrorJson(const GaitResult& r) {
-  if (r.mesh_errors.empty()) return nullptr;
+Json intervalErrorsArray(const std::vector<nlp::IntervalError>& errors) {
   Json intervals = Json::array();
-  const nlp::IntervalError* worst = &r.mesh_errors.front();
-  for (const nlp::IntervalError& e : r.mesh_errors) {
-    if (e.relative_error > worst->relative_error) worst = &e;
+  for (const nlp::IntervalError& e : errors)
     intervals.push_back({{"interval", e.interval},
                          {"t_start_s", number(e.t_start)},
                          {"t_end_s", number(e.t_end)},
@@ -513,7 +543,15 @@ Json meshErrorJson(const GaitResult& r) {
                          {"absolute_error", number(e.absolute_error)},
                          {"integrator_steps", e.integrator_steps},
                          {"failure", e.failure}});
-  }
+  return intervals;
+}
+
+Json meshErrorJson(const GaitResult& r) {
+  if (r.mesh_errors.empty()) return nullptr;
+  const Json intervals = intervalErrorsArray(r.mesh_errors);
+  const nlp::IntervalError* worst = &r.mesh_errors.front();
+  for (const nlp::IntervalError& e : r.mesh_errors)
+    if (e.relative_error > worst->relative_error) worst = &e;
   return {{"method",
            "each interval integrated from its initial state with the model's forward dynamics and contact "
            "laws under the interval's control polynomials (Dormand-Prince 5(4), relative tolerance 1e-9); "
@@ -616,6 +654,7 @@ Json resultDocument(const GaitResult& r, const multibody::Model& model, const st
           {"contacts", contacts},
           {"peaks", peaks},
           {"mean_grf", mean_grf},
+          {"joint_loads", jointLoadsJson(r)},
           {"weight_bearing", weightBearingJson(r)},
           {"physics_checks", physicsChecksJson(r)},
           {"joint_limits", jointLimitsJson(r)},
@@ -679,6 +718,7 @@ std::vector<Table> resultTables(const GaitResult& r, const multibody::Model& mod
   tables.push_back(grfTable(r));
   tables.push_back(bodyLoadsTable(r));
   tables.push_back(torquesTable(r, model));
+  if (!r.joint_loads.empty()) tables.push_back(seriesTable("joint_loads", r, r.joint_loads, jointLoadUnit));
   if (!r.activations.empty())
     tables.push_back(seriesTable("activations", r, r.activations, [](const std::string&) { return ""; }));
   if (!r.mtg_components.empty())
@@ -688,6 +728,10 @@ std::vector<Table> resultTables(const GaitResult& r, const multibody::Model& mod
 }
 
 }  // namespace
+
+std::string intervalErrorsJson(const std::vector<nlp::IntervalError>& errors) {
+  return intervalErrorsArray(errors).dump();
+}
 
 std::string resultJson(const GaitResult& result, const std::vector<std::string>& files) {
   const multibody::Model model(result.model);
