@@ -16,6 +16,8 @@ UNITS = {
     "_bw_s": "BW s",
     "_percent": "%",
     "_bw_height": "BW height",
+    "_n": "N",
+    "_nm": "N m",
 }
 
 

@@ -23,8 +23,10 @@ from .study_point import point_folder  # noqa: E402
 
 #: Row columns plotted as outcomes besides the result metrics, with their units.
 RUN_OUTCOMES = {"iterations": "", "solve_time_s": "s"}
-#: Result metrics plotted as outcomes (objective terms are left to the table): by their name's start.
+#: Result metrics plotted as outcomes (objective terms are left to the table): by their name's start; and
+#: those left out by their end (the same peak in newtons, where in the cycle a peak falls).
 METRIC_PREFIXES = ("objective", "peaks.", "weight_bearing.", "joint_loads.")
+LEFT_OUT = ("_n", "_nm", "_gait_cycle_percent")
 
 
 def plot_study(rows: list[dict], study: Study, study_dir: Path) -> list[Path]:
@@ -42,7 +44,11 @@ def plot_study(rows: list[dict], study: Study, study_dir: Path) -> list[Path]:
 
 def outcomes(rows: list[dict]) -> list[str]:
     names = list(dict.fromkeys(k for r in rows for k in r))
-    metrics = [n for n in names if n.startswith(METRIC_PREFIXES) and not n.startswith("objective_terms.")]
+    metrics = [
+        n
+        for n in names
+        if n.startswith(METRIC_PREFIXES) and not n.startswith("objective_terms.") and not n.endswith(LEFT_OUT)
+    ]
     return [*RUN_OUTCOMES, *metrics]
 
 
