@@ -29,6 +29,8 @@ using crutchgait::testing::vector3;
 using crutchgait::testing::XmlElement;
 using crutchgait::testing::XmlReader;
 
+using crutchgait::testing::randomVector;
+
 namespace {
 
 /// A random tree with named points (one with a radius) whose joints all fit an OpenSim CustomJoint:
@@ -41,13 +43,6 @@ ModelSpec exportableSpec(unsigned seed, int bodies) {
   spec.points.push_back(PointSpec{"tip", spec.bodies.back().name, Vec3(0.1, -0.2, 0.05), 0.02});
   spec.points.push_back(PointSpec{"marker", spec.bodies.front().name, Vec3(-0.05, 0.1, 0.0), 0.0});
   return spec;
-}
-
-Eigen::VectorXd randomVector(std::mt19937& rng, int n) {
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  Eigen::VectorXd v(n);
-  for (int i = 0; i < n; ++i) v[i] = u(rng);
-  return v;
 }
 
 /// Largest relative difference of inverse dynamics between two models with the same coordinate names,

@@ -17,14 +17,9 @@
 using namespace crutchgait::multibody;
 using crutchgait::testing::randomModelSpec;
 
-namespace {
+using crutchgait::testing::randomVector;
 
-Eigen::VectorXd randomVector(std::mt19937& rng, int n) {
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  Eigen::VectorXd v(n);
-  for (int i = 0; i < n; ++i) v[i] = u(rng);
-  return v;
-}
+namespace {
 
 /// Central finite differences of tau over x = (q, qd, qdd).
 Eigen::MatrixXd finiteDifferenceJacobian(const Model& model, const Eigen::VectorXd& x, double h) {

@@ -14,14 +14,9 @@
 using namespace crutchgait::multibody;
 namespace biomech = crutchgait::biomech;
 
-namespace {
+using crutchgait::testing::randomVector;
 
-Eigen::VectorXd randomVector(std::mt19937& rng, int n, double scale = 1.0) {
-  std::uniform_real_distribution<double> u(-scale, scale);
-  Eigen::VectorXd v(n);
-  for (int i = 0; i < n; ++i) v[i] = u(rng);
-  return v;
-}
+namespace {
 
 bool descendsFrom(const Model& model, int body, int root) {
   for (std::string b = model.bodies()[body].name; b != "ground";) {

@@ -9,17 +9,7 @@
 
 using namespace crutchgait::multibody;
 using crutchgait::testing::randomModelSpec;
-
-namespace {
-
-Eigen::VectorXd randomVector(std::mt19937& rng, int n, double scale = 1.0) {
-  std::uniform_real_distribution<double> u(-scale, scale);
-  Eigen::VectorXd v(n);
-  for (int i = 0; i < n; ++i) v[i] = u(rng);
-  return v;
-}
-
-}  // namespace
+using crutchgait::testing::randomVector;
 
 TEST_CASE("inverse dynamics equals M qdd + h and forward dynamics inverts it") {
   for (unsigned seed = 1; seed <= 5; ++seed) {

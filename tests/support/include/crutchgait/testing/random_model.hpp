@@ -4,6 +4,7 @@
 // library.
 #pragma once
 
+#include <Eigen/Core>
 #include <random>
 
 #include "crutchgait/multibody/model.hpp"
@@ -18,6 +19,14 @@ using multibody::ModelSpec;
 using multibody::MotionType;
 using multibody::rotationXYZ;
 using multibody::Vec3;
+
+/// n values uniform in [-scale, scale].
+inline Eigen::VectorXd randomVector(std::mt19937& rng, int n, double scale = 1.0) {
+  std::uniform_real_distribution<double> u(-scale, scale);
+  Eigen::VectorXd v(n);
+  for (int i = 0; i < n; ++i) v[i] = u(rng);
+  return v;
+}
 
 inline ModelSpec randomModelSpec(unsigned seed, int bodies) {
   std::mt19937 rng(seed);
