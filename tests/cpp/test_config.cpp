@@ -88,7 +88,7 @@ TEST_CASE("each kind of mistake gives its exact error") {
       {"[gaitt]\nstride = 1.0\n",
        "run.toml: gaitt: unknown key (did you mean 'gait'?); valid keys here: 'actuation', 'contact', "
        "'gait', "
-       "'guess', 'mesh', 'model', 'objective', 'output', 'solver', 'weight_bearing'"},
+       "'guess', 'mesh', 'model', 'objective', 'output', 'patient', 'solver', 'weight_bearing'"},
       {"[mesh]\nintervalls = 40\n",
        "run.toml: mesh.intervalls: unknown key (did you mean 'mesh.intervals'?); valid keys here: 'degree', "
        "'intervals', 'max_intervals', 'max_passes', 'refine', 'tolerance'"},

@@ -54,10 +54,10 @@ TEST_CASE("an override's mistake names --set, the key and what was expected") {
   CHECK(errorOf("=3").find("key=value") != std::string::npos);
   // A mistake the assignment makes about another key of the file is said of the file.
   try {
-    (void)withOverrides("[actuation]\ntype = \"mtg\"\n[actuation.weakness]\nhip_flexion_r = 0.5\n",
-                        {"actuation.type=\"torque_tau\""}, "run.toml");
+    (void)withOverrides("[actuation.joint_max_torque]\nknee_angle_r = 50.0\n", {"actuation.type=\"mtg\""},
+                        "run.toml");
     FAIL("expected a UserError");
   } catch (const UserError& e) {
-    CHECK(std::string(e.what()).find("run.toml: actuation.weakness") == 0);
+    CHECK(std::string(e.what()).find("run.toml: actuation.joint_max_torque") == 0);
   }
 }
