@@ -281,14 +281,18 @@ std::vector<Bounds> idealTorqueBounds(const GaitConfig& config, const multibody:
                       "an actuated coordinate of this model such as '" + names.front() + "'" +
                           (closest ? " (did you mean '" + *closest + "'?)" : ""));
     }
-  // The weakness of a direction is that of the MTG generator that would drive it.
-  const std::vector<biomech::MtgPair> pairs = mtgPairsFor(config, model, actuated, bodyMass(model));
+  // The weakness of a direction is that of the MTG generator that would drive it (the MTG sets are read
+  // only for a weakened patient: a model file's run without weakness needs none).
+  std::vector<biomech::MtgPair> pairs;
+  if (!config.actuation.weakness.empty()) pairs = mtgPairsFor(config, model, actuated, bodyMass(model));
   std::vector<Bounds> bounds;
   for (size_t k = 0; k < actuated.size(); ++k) {
     const auto own = config.actuation.joint_max_torque.find(names[k]);
     const double bound =
         own == config.actuation.joint_max_torque.end() ? config.actuation.max_torque : own->second;
-    bounds.push_back({-bound * pairs[k].negative.strength_scale, bound * pairs[k].positive.strength_scale});
+    const double positive = pairs.empty() ? 1.0 : pairs[k].positive.strength_scale;
+    const double negative = pairs.empty() ? 1.0 : pairs[k].negative.strength_scale;
+    bounds.push_back({-bound * negative, bound * positive});
   }
   return bounds;
 }
